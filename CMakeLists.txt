@@ -1,0 +1,60 @@
+cmake_minimum_required(VERSION 3.25)
+project(allmin VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(ALLMIN_WERROR "Treat compiler warnings as errors" OFF)
+option(ALLMIN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ALLMIN_PYTHON "Build the Python module (for /usr/bin/python3)" ON)
+option(ALLMIN_TESTS "Build the tests" ON)
+option(ALLMIN_BENCH "Build the benchmarks" ON)
+
+# Warnings apply to our own targets only (not to third-party headers, which are SYSTEM).
+add_library(allmin_warnings INTERFACE)
+target_compile_options(allmin_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                                                 -Wno-sign-conversion -Wnon-virtual-dtor)
+if(ALLMIN_WERROR)
+  target_compile_options(allmin_warnings INTERFACE -Werror)
+endif()
+if(ALLMIN_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+# Where the bundled model files live: the source tree for builds, share/allmin when installed.
+set(ALLMIN_SOURCE_MODEL_DIR "${CMAKE_CURRENT_SOURCE_DIR}/models")
+include(GNUInstallDirs)
+set(ALLMIN_INSTALL_MODEL_DIR "${CMAKE_INSTALL_FULL_DATADIR}/allmin/models")
+
+add_subdirectory(src)
+
+if(ALLMIN_PYTHON)
+  add_subdirectory(python)
+endif()
+
+if(ALLMIN_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+if(ALLMIN_BENCH)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt")
+    add_subdirectory(bench)
+  endif()
+endif()
+
+install(DIRECTORY models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/allmin/models)

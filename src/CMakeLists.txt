@@ -1,0 +1,21 @@
+# The allmin library. Folders follow the seed's sections: model/ (section 4, model parameters,
+# and the model file loader); later multibody/ (1), joint_limits/ (2), muscles/ (3).
+add_library(allmin_lib
+  model/model.cpp
+  model/model_error.cpp
+  model/yaml_reader.cpp
+  model/parse_model.cpp
+  model/compile_model.cpp
+)
+set_target_properties(allmin_lib PROPERTIES OUTPUT_NAME allmin)
+target_include_directories(allmin_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(allmin_lib PUBLIC Eigen3::Eigen PRIVATE yaml-cpp allmin_warnings)
+target_compile_definitions(allmin_lib PRIVATE
+  ALLMIN_SOURCE_MODEL_DIR="${ALLMIN_SOURCE_MODEL_DIR}"
+  ALLMIN_INSTALL_MODEL_DIR="${ALLMIN_INSTALL_MODEL_DIR}")
+
+add_executable(allmin_cli cli/main.cpp cli/info.cpp)
+set_target_properties(allmin_cli PROPERTIES OUTPUT_NAME allmin RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+target_link_libraries(allmin_cli PRIVATE allmin_lib CLI11::CLI11 nlohmann_json::nlohmann_json allmin_warnings)
+
+install(TARGETS allmin_cli allmin_lib)

@@ -1,0 +1,143 @@
+// The compiled, immutable allmin model (seed section 4, "Model parameters").
+//
+// Built once from a model file by load_model() and never changed afterwards; everything that
+// changes during a computation lives in a separate workspace. Per-object data are flat arrays
+// indexed by object id (MuJoCo's mjModel layout); ragged data use adr/num pairs. Ids follow the
+// order of the model file, so names and indices agree everywhere (result columns, exports, APIs).
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace allmin {
+
+using Vec2 = Eigen::Vector2d;
+using Vec3 = Eigen::Vector3d;
+using Mat3 = Eigen::Matrix3d;
+
+enum class JointType { revolute, universal, fixed };
+enum class RootMode { fixed, prescribed, free };
+// Seed eq. 2 thresholds: the DoF's range of motion, or q_l = q_u = 0 (passive-spring form).
+enum class LimitThresholds { range, zero };
+// Length dependence of the calcium sensitivity rho(l_CE) in the activation dynamics.
+enum class RhoModel { rockenfeller_guenther_2018, hatze_1977 };
+
+std::string_view to_string(JointType type);
+std::string_view to_string(RootMode mode);
+std::string_view to_string(LimitThresholds thresholds);
+std::string_view to_string(RhoModel model);
+
+// Homogeneous elliptic cylinder (seed Table 1): radii along the shape's x and y axes, height
+// along its z axis. The shape frame is rotated by `rotation` in the body frame and centred on
+// the body's centre of mass.
+struct EllipticCylinder {
+  double r_x = 0, r_y = 0, h_z = 0;
+  Mat3 rotation = Mat3::Identity();
+};
+
+// All parameters of one muscle-tendon unit after applying overrides (Haeufle et al. 2014;
+// seed Table 4 for the first four, Table 5 / reference sheet for the rest).
+struct MuscleParameters {
+  double F_max = 0;    // N, maximum isometric force
+  double l_CEopt = 0;  // m, optimal CE length
+  double dW_asc = 0;   // width of the ascending force-length branch
+  double l_SEE0 = 0;   // m, SEE rest length
+  double dW_des = 0, nu_des = 0, nu_asc = 0;
+  double A_rel0 = 0, B_rel0 = 0;  // B_rel0 in 1/s
+  double S_e = 0, F_e = 0;
+  double L_PEE0 = 0, nu_PEE = 0, F_PEE = 0;
+  double dU_SEEnll = 0, dU_SEEl = 0, dF_SEE0 = 0;  // dF_SEE0 as a fraction of F_max
+  double D_SE = 0, R_SE = 0;
+};
+
+// Activation dynamics (seed eqs. 3-4; Hatze 1977, Rockenfeller & Guenther 2018).
+struct ActivationParameters {
+  RhoModel rho_model = RhoModel::rockenfeller_guenther_2018;
+  double M_H = 0;      // 1/s
+  double a0 = 0;       // basal activity
+  double nu = 0;       // exponent
+  double gamma_c = 0;  // mol/l
+  double rho0 = 0;     // l/mol
+  double k = 0;        // Hatze's length-dependence constant (hatze_1977 only)
+};
+
+// One point of a muscle path: a deflection ellipse (Hammer et al. 2019) in the local x-y plane
+// of `rotation`, on `body`. Origin, insertion and fixed via points have zero half-axes.
+struct PathPoint {
+  int body = -1;
+  Vec3 center = Vec3::Zero();  // in the body frame
+  Mat3 rotation = Mat3::Identity();
+  Vec2 half_axes = Vec2::Zero();
+  bool is_fixed() const { return half_axes.x() == 0 && half_axes.y() == 0; }
+};
+
+struct Model {
+  std::string name;
+  std::string source_file;  // the file it was loaded from
+  Vec3 gravity = Vec3::Zero();
+
+  // Root attachment.
+  int root_body = -1;
+  RootMode root_mode = RootMode::fixed;
+  Vec3 root_position = Vec3::Zero();
+  Mat3 root_rotation = Mat3::Identity();
+  std::vector<std::string> root_dof_names;  // six names, only for RootMode::free
+
+  // Bodies (nbody), in file order.
+  std::vector<std::string> body_names;
+  std::vector<int> body_parent;  // parent body id, -1 for the root
+  std::vector<int> body_joint;   // id of the joint whose child it is, -1 for the root
+  std::vector<double> body_mass;
+  std::vector<Vec3> body_com;      // centre of mass in the body frame
+  std::vector<Mat3> body_inertia;  // about the centre of mass, body axes
+  std::vector<EllipticCylinder> body_geometry;
+  std::vector<std::optional<Vec3>> body_distal;  // distal point in the body frame, if defined
+  std::vector<Vec3> body_color;
+
+  // Joints (njoint), in file order.
+  std::vector<std::string> joint_names;
+  std::vector<JointType> joint_type;
+  std::vector<int> joint_parent;     // parent body id
+  std::vector<int> joint_child;      // child body id
+  std::vector<Vec3> joint_location;  // joint centre in the parent frame
+  std::vector<Mat3> joint_rotation;  // joint frame in the parent frame
+  std::vector<int> joint_dofadr;     // first DoF id of the joint
+  std::vector<int> joint_dofnum;     // number of DoFs
+  std::vector<int> joint_order;      // joint ids, every parent before its children
+
+  // Degrees of freedom (ndof): generalized coordinates in file order.
+  std::vector<std::string> dof_names;
+  std::vector<int> dof_joint;
+  std::vector<Vec3> dof_axis;  // unit axis in the frame the DoF rotates about
+  std::vector<double> dof_range_lower, dof_range_upper;  // rad
+  std::vector<std::string> dof_limit_law;
+  std::vector<double> dof_limit_k, dof_limit_d;          // N m/rad, N m s/rad (seed eq. 2)
+  std::vector<double> dof_limit_lower, dof_limit_upper;  // rad, thresholds q_l, q_u
+
+  // Muscle-tendon units (nmuscle), in file order.
+  std::vector<std::string> muscle_names;
+  std::vector<std::string> muscle_type;  // seed Table 4 abbreviation, may be empty
+  std::vector<MuscleParameters> muscle_params;
+  std::vector<int> muscle_spanadr, muscle_spannum;  // into span_dof
+  std::vector<int> span_dof;
+  std::vector<int> muscle_pathadr, muscle_pathnum;  // into path_points (origin ... insertion)
+  std::vector<PathPoint> path_points;
+  ActivationParameters activation;
+
+  int nbody() const { return static_cast<int>(body_names.size()); }
+  int njoint() const { return static_cast<int>(joint_names.size()); }
+  int ndof() const { return static_cast<int>(dof_names.size()); }
+  int nmuscle() const { return static_cast<int>(muscle_names.size()); }
+  double total_mass() const;
+
+  // Id of the named object, or -1.
+  int body_id(std::string_view object_name) const;
+  int joint_id(std::string_view object_name) const;
+  int dof_id(std::string_view object_name) const;
+  int muscle_id(std::string_view object_name) const;
+};
+
+}  // namespace allmin
