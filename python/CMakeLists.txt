@@ -1,0 +1,15 @@
+# The Python module `allmin`, built for Debian's /usr/bin/python3 (which has numpy and pytest);
+# the `python3` first on PATH may be another interpreter without Debian's packages.
+set(PYBIND11_FINDPYTHON ON)
+if(NOT Python_EXECUTABLE)
+  set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python interpreter the module is built for")
+endif()
+find_package(Python 3 REQUIRED COMPONENTS Interpreter Development.Module NumPy)
+find_package(pybind11 CONFIG REQUIRED)
+
+pybind11_add_module(_allmin MODULE allmin_module.cpp)
+target_link_libraries(_allmin PRIVATE allmin_lib allmin_warnings)
+set_target_properties(_allmin PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python/allmin)
+configure_file(allmin/__init__.py ${PROJECT_BINARY_DIR}/python/allmin/__init__.py COPYONLY)
+
+set(ALLMIN_PYTHONPATH ${PROJECT_BINARY_DIR}/python CACHE INTERNAL "")

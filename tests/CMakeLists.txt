@@ -1,0 +1,9 @@
+add_subdirectory(model)
+
+if(ALLMIN_PYTHON)
+  # The pytest suite (Debian's python3-pytest, for the interpreter the module is built for).
+  add_test(NAME python COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                               ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python PROPERTIES ENVIRONMENT
+    "PYTHONPATH=${ALLMIN_PYTHONPATH};ALLMIN_CLI=$<TARGET_FILE:allmin_cli>;ALLMIN_TEST_DATA=${CMAKE_CURRENT_SOURCE_DIR}/data")
+endif()

@@ -1,0 +1,12 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_executable(model_tests
+  load_model_test.cpp
+  bad_model_test.cpp
+  bundled_model_test.cpp
+)
+target_link_libraries(model_tests PRIVATE allmin_lib GTest::gtest_main allmin_warnings)
+target_compile_definitions(model_tests PRIVATE
+  ALLMIN_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
+gtest_discover_tests(model_tests DISCOVERY_TIMEOUT 30)

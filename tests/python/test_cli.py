@@ -1,0 +1,68 @@
+"""The `allmin` command line: `info` output and the error contract for bad model files."""
+import json
+import re
+import subprocess
+
+import pytest
+
+import allmin
+
+
+def run(cli, *args):
+    return subprocess.run([cli, *args], capture_output=True, text=True, timeout=60)
+
+
+def bad_files(data_dir):
+    return sorted((data_dir / "bad").glob("*.yaml"))
+
+
+def test_every_bad_file_gives_one_error_line_and_exit_1(data, cli):
+    files = bad_files(data)
+    assert len(files) >= 40
+    for path in files:
+        result = run(cli, "info", str(path))
+        header = path.read_text()
+        expect = re.search(r"# expect: (.*)\n", header).group(1)
+        assert result.returncode == 1, (path.name, result.returncode, result.stderr)
+        assert result.stdout == "", path.name
+        lines = result.stderr.splitlines()
+        assert len(lines) == 1, (path.name, result.stderr)
+        assert lines[0].startswith(str(path) + ":"), lines[0]
+        assert expect in lines[0], (path.name, lines[0])
+
+
+def test_info_text_on_bundled_model(cli):
+    result = run(cli, "info")
+    assert result.returncode == 0, result.stderr
+    assert "15 bodies, 14 joints, 20 DoFs, 36 MTUs" in result.stdout
+    mass = float(re.search(r"total mass ([\d.]+) kg", result.stdout).group(1))
+    assert 75 <= mass <= 80
+
+
+def test_info_json_agrees_with_python(cli):
+    result = run(cli, "info", "--json")
+    assert result.returncode == 0, result.stderr
+    info = json.loads(result.stdout)
+    m = allmin.Model.load()
+    assert info["counts"] == {"bodies": 15, "joints": 14, "dofs": 20, "muscles": 36}
+    assert [b["name"] for b in info["bodies"]] == m.body_names
+    assert [d["name"] for d in info["dofs"]] == m.dof_names
+    assert [x["name"] for x in info["muscles"]] == m.muscle_names
+    assert info["total_mass"] == pytest.approx(m.total_mass, rel=1e-12)
+    for d, (lo, hi) in zip(info["dofs"], m.dof_ranges):
+        assert d["range_deg"][0] == pytest.approx(lo * 180 / 3.141592653589793)
+        assert d["range_deg"][1] == pytest.approx(hi * 180 / 3.141592653589793)
+
+
+def test_usage_errors(cli):
+    assert run(cli).returncode != 0
+    assert run(cli, "info", "a.yaml", "b.yaml").returncode != 0
+    result = run(cli, "frobnicate")
+    assert result.returncode != 0
+    assert result.stderr.strip() != ""
+
+
+def test_directory_instead_of_file(cli, data):
+    result = run(cli, "info", str(data))
+    assert result.returncode == 1
+    assert result.stderr.strip() == f"{data}: error: is a directory, not a model file"
