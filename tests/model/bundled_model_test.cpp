@@ -13,14 +13,14 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180;
 
+// Loaded per test (a few milliseconds) so that a broken or missing file fails every test
+// instead of being reported as skipped.
 class Bundled : public testing::Test {
  protected:
-  static void SetUpTestSuite() { model_ = new Model(load_model(bundled_model_path())); }
-  static void TearDownTestSuite() { delete model_; }
-  static const Model& model() { return *model_; }
-  static Model* model_;
+  void SetUp() override { model_ = load_model(bundled_model_path()); }
+  const Model& model() const { return model_; }
+  Model model_;
 };
-Model* Bundled::model_ = nullptr;
 
 TEST_F(Bundled, CountsAsInTheSeed) {
   EXPECT_EQ(model().nbody(), 15);
