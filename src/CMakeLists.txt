@@ -1,11 +1,18 @@
 # The allmin library. Folders follow the seed's sections: model/ (section 4, model parameters,
-# and the model file loader); later multibody/ (1), joint_limits/ (2), muscles/ (3).
+# and the model file loader, Model and Data), multibody/ (1), joint_limits/ (2), later
+# muscles/ (3); math/ holds spatial algebra and small numeric helpers.
 add_library(allmin_lib
   model/model.cpp
   model/model_error.cpp
   model/yaml_reader.cpp
   model/parse_model.cpp
   model/compile_model.cpp
+  model/data.cpp
+  multibody/kinematics.cpp
+  multibody/dynamics.cpp
+  multibody/applied_loads.cpp
+  multibody/root_motion.cpp
+  joint_limits/joint_limits.cpp
 )
 set_target_properties(allmin_lib PROPERTIES OUTPUT_NAME allmin)
 target_include_directories(allmin_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,4 +1,5 @@
 add_subdirectory(model)
+add_subdirectory(multibody)
 
 if(ALLMIN_PYTHON)
   # The pytest suite (Debian's python3-pytest, for the interpreter the module is built for).

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <numbers>
 #include <set>
@@ -175,7 +176,22 @@ class ModelCompiler {
     for (size_t i = 0; i < spec_.root_dof_names.size(); ++i) {
       unique(dof_seen, spec_.root_dof_names[i], "DoF");
     }
-    for (const auto& name : model_.root_dof_names) dof_seen.emplace(name, SourceLoc{});
+    // A free root's six DoFs come first: unbounded, no limit law.
+    constexpr double kInf = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < static_cast<int>(model_.root_dof_names.size()); ++i) {
+      const std::string& name = model_.root_dof_names[i];
+      dof_seen.emplace(name, SourceLoc{});
+      model_.dof_names.push_back(name);
+      model_.dof_joint.push_back(-1);
+      model_.dof_axis.push_back(i < 3 ? Vec3::Unit(i) : Vec3::Unit(i - 3));
+      model_.dof_range_lower.push_back(-kInf);
+      model_.dof_range_upper.push_back(kInf);
+      model_.dof_limit_law.push_back("none");
+      model_.dof_limit_k.push_back(0);
+      model_.dof_limit_d.push_back(0);
+      model_.dof_limit_lower.push_back(-kInf);
+      model_.dof_limit_upper.push_back(kInf);
+    }
 
     std::map<std::string, const LimitLawSpec*> laws;
     for (const auto& law : spec_.limit_laws) laws[law.name] = &law;
@@ -229,6 +245,8 @@ class ModelCompiler {
       model_.joint_rotation.push_back(j.rotation);
       model_.joint_dofadr.push_back(model_.ndof());
       model_.joint_dofnum.push_back(expected_dofs);
+      // A free root has one more position coordinate (quaternion) than velocities.
+      model_.joint_qposadr.push_back(model_.ndof() + (model_.root_nv() > 0 ? 1 : 0));
 
       for (const DofSpec& d : j.dofs) {
         unique(dof_seen, d.name, "DoF");
@@ -305,6 +323,30 @@ class ModelCompiler {
     std::stable_sort(model_.joint_order.begin(), model_.joint_order.end(), [&](int a, int b) {
       return depth[model_.joint_child[a]] < depth[model_.joint_child[b]];
     });
+
+    // DoF tree (for the sparse factorization of the mass matrix): each DoF's parent is the
+    // previous DoF of its joint, else the last DoF of the nearest ancestor joint that has any.
+    model_.nv = model_.ndof();
+    model_.nq = model_.nv + (model_.root_nv() > 0 ? 1 : 0);
+    model_.dof_parent.assign(model_.nv, -1);
+    for (int i = 1; i < model_.root_nv(); ++i) model_.dof_parent[i] = i - 1;
+    const int root_last = model_.root_nv() - 1;
+    for (int i = 0; i < model_.root_nv(); ++i) model_.dof_order.push_back(i);
+    for (int j : model_.joint_order) {
+      int ancestor_last = root_last;
+      for (int b = model_.joint_parent[j]; b != model_.root_body; b = model_.body_parent[b]) {
+        const int aj = model_.body_joint[b];
+        if (model_.joint_dofnum[aj] > 0) {
+          ancestor_last = model_.joint_dofadr[aj] + model_.joint_dofnum[aj] - 1;
+          break;
+        }
+      }
+      for (int k = 0; k < model_.joint_dofnum[j]; ++k) {
+        const int dof = model_.joint_dofadr[j] + k;
+        model_.dof_parent[dof] = k == 0 ? ancestor_last : dof - 1;
+        model_.dof_order.push_back(dof);
+      }
+    }
   }
 
   // Bodies from `a` up to and including the common ancestor of `a` and `b`, then down to `b`.

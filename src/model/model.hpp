@@ -104,14 +104,21 @@ struct Model {
   std::vector<int> joint_child;      // child body id
   std::vector<Vec3> joint_location;  // joint centre in the parent frame
   std::vector<Mat3> joint_rotation;  // joint frame in the parent frame
-  std::vector<int> joint_dofadr;     // first DoF id of the joint
+  std::vector<int> joint_dofadr;     // first DoF (velocity) index of the joint
   std::vector<int> joint_dofnum;     // number of DoFs
+  std::vector<int> joint_qposadr;    // first position-coordinate index of the joint
   std::vector<int> joint_order;      // joint ids, every parent before its children
 
-  // Degrees of freedom (ndof): generalized coordinates in file order.
+  // Degrees of freedom (ndof = nv), in file order; a free root's six come first, ordered
+  // [vx, vy, vz, wx, wy, wz] (the root body's linear and angular velocity in its own frame).
+  // Positions q have nq entries: a free root takes seven, [x, y, z] in the world and the unit
+  // quaternion [w, qx, qy, qz] of its orientation, then one per joint DoF in DoF order.
+  int nq = 0, nv = 0;
   std::vector<std::string> dof_names;
-  std::vector<int> dof_joint;
-  std::vector<Vec3> dof_axis;  // unit axis in the frame the DoF rotates about
+  std::vector<int> dof_joint;   // -1 for the free root's DoFs
+  std::vector<int> dof_parent;  // nearest DoF towards the root (-1 at the root)
+  std::vector<int> dof_order;   // DoF ids, every parent DoF before its children
+  std::vector<Vec3> dof_axis;   // unit axis in the frame the DoF rotates about
   std::vector<double> dof_range_lower, dof_range_upper;  // rad
   std::vector<std::string> dof_limit_law;
   std::vector<double> dof_limit_k, dof_limit_d;          // N m/rad, N m s/rad (seed eq. 2)
@@ -130,6 +137,8 @@ struct Model {
   int nbody() const { return static_cast<int>(body_names.size()); }
   int njoint() const { return static_cast<int>(joint_names.size()); }
   int ndof() const { return static_cast<int>(dof_names.size()); }
+  // Number of leading DoFs that belong to the root (6 for a free root, else 0).
+  int root_nv() const { return root_mode == RootMode::free ? 6 : 0; }
   int nmuscle() const { return static_cast<int>(muscle_names.size()); }
   double total_mass() const;
 

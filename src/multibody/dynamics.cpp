@@ -1,0 +1,178 @@
+#include "multibody/dynamics.hpp"
+
+#include <cassert>
+
+namespace allmin {
+namespace {
+
+// Spatial acceleration of the root body in its frame, with gravity as a fictitious upward
+// acceleration of the base (RBDA section 5.3), so that no body needs a gravity force.
+Vec6 root_acceleration(const Model& model, const Data& data, const ConstVecRef& qdd, bool has_qdd) {
+  const Transform& pose = data.body_pose[model.root_body];
+  Vec6 a = Vec6::Zero();
+  if (model.root_mode == RootMode::prescribed) a = data.root_acceleration;
+  if (model.root_mode == RootMode::free && has_qdd) a << qdd.segment<3>(3), qdd.head<3>();
+  a.tail<3>() -= pose.R.transpose() * model.gravity;
+  return a;
+}
+
+// The recursive Newton-Euler algorithm on the current kinematics; `qdd` empty means zero.
+void rnea(const Model& model, Data& data, const ConstVecRef& qdd, bool with_applied, VecX& tau) {
+  const int root = model.root_body;
+  const bool has_qdd = qdd.size() > 0;
+  const auto body_force = [&](int b) {
+    const RigidInertia& I = data.body_spatial_inertia[b];
+    const Vec6& v = data.body_velocity[b];
+    Vec6 f = I * data.body_acceleration[b] + cross_force(v, I * v);
+    if (with_applied) f -= data.body_applied_wrench[b];
+    data.body_force[b] = f;
+  };
+  data.body_acceleration[root] = root_acceleration(model, data, qdd, has_qdd);
+  body_force(root);
+  for (const int j : model.joint_order) {
+    const int child = model.joint_child[j];
+    Vec6 a =
+        motion_to_child(data.body_in_parent[child], data.body_acceleration[model.joint_parent[j]]) +
+        data.body_bias_acc[child];
+    if (has_qdd) {
+      for (int k = model.joint_dofadr[j]; k < model.joint_dofadr[j] + model.joint_dofnum[j]; ++k) {
+        a += data.dof_motion[k] * qdd[k];
+      }
+    }
+    data.body_acceleration[child] = a;
+    body_force(child);
+  }
+  for (auto it = model.joint_order.rbegin(); it != model.joint_order.rend(); ++it) {
+    const int j = *it;
+    const int child = model.joint_child[j];
+    for (int k = model.joint_dofadr[j]; k < model.joint_dofadr[j] + model.joint_dofnum[j]; ++k) {
+      tau[k] = data.dof_motion[k].dot(data.body_force[child]);
+    }
+    data.body_force[model.joint_parent[j]] +=
+        force_to_parent(data.body_in_parent[child], data.body_force[child]);
+  }
+  if (model.root_mode == RootMode::free) {
+    tau.head<3>() = data.body_force[root].tail<3>();
+    tau.segment<3>(3) = data.body_force[root].head<3>();
+  }
+}
+
+}  // namespace
+
+const VecX& inverse_dynamics(const Model& model, Data& data, const ConstVecRef& q,
+                             const ConstVecRef& qd, const ConstVecRef& qdd) {
+  assert(qdd.size() == model.nv);
+  kinematics_position(model, data, q);
+  kinematics_velocity(model, data, qd);
+  rnea(model, data, qdd, true, data.tau);
+  return data.tau;
+}
+
+const VecX& bias_forces(const Model& model, Data& data, const ConstVecRef& q,
+                        const ConstVecRef& qd) {
+  kinematics_position(model, data, q);
+  kinematics_velocity(model, data, qd);
+  rnea(model, data, VecX(), false, data.bias);
+  return data.bias;
+}
+
+namespace {
+
+// CRBA on the current kinematics (RBDA section 6.2).
+void crba(const Model& model, Data& data) {
+  MatX& M = data.mass_matrix;
+  for (int b = 0; b < model.nbody(); ++b)
+    data.body_composite_inertia[b] = data.body_spatial_inertia[b];
+  for (auto it = model.joint_order.rbegin(); it != model.joint_order.rend(); ++it) {
+    const int child = model.joint_child[*it];
+    data.body_composite_inertia[model.joint_parent[*it]] +=
+        data.body_composite_inertia[child].to_parent(data.body_in_parent[child]);
+  }
+  const int root = model.root_body;
+  for (const int j : model.joint_order) {
+    const int child = model.joint_child[j];
+    const int first = model.joint_dofadr[j], count = model.joint_dofnum[j];
+    for (int k = first; k < first + count; ++k) {
+      Vec6 F = data.body_composite_inertia[child] * data.dof_motion[k];
+      for (int l = first; l <= k; ++l) M(k, l) = M(l, k) = data.dof_motion[l].dot(F);
+      // Carry the force up the tree: M(k, l) for every ancestor DoF l.
+      for (int b = child; b != root;) {
+        F = force_to_parent(data.body_in_parent[b], F);
+        b = model.body_parent[b];
+        const int bj = model.body_joint[b];
+        const int bfirst = bj >= 0 ? model.joint_dofadr[bj] : 0;
+        const int bcount = bj >= 0 ? model.joint_dofnum[bj] : model.root_nv();
+        for (int l = bfirst; l < bfirst + bcount; ++l)
+          M(k, l) = M(l, k) = data.dof_motion[l].dot(F);
+      }
+    }
+  }
+  for (int k = 0; k < model.root_nv(); ++k) {
+    const Vec6 F = data.body_composite_inertia[root] * data.dof_motion[k];
+    for (int l = 0; l <= k; ++l) M(k, l) = M(l, k) = data.dof_motion[l].dot(F);
+  }
+}
+
+}  // namespace
+
+const MatX& mass_matrix(const Model& model, Data& data, const ConstVecRef& q) {
+  kinematics_position(model, data, q);
+  crba(model, data);
+  return data.mass_matrix;
+}
+
+void factorize_mass_matrix(const Model& model, Data& data) {
+  // In-place M = L^T D L (RBDA Table 6.3); fill-in stays on each DoF's ancestor chain, so
+  // the cost is sum(depth^2) rather than nv^3/3. Only the lower triangle is used.
+  MatX& H = data.mass_factor;
+  H = data.mass_matrix;
+  const auto& parent = model.dof_parent;
+  for (auto it = model.dof_order.rbegin(); it != model.dof_order.rend(); ++it) {
+    const int k = *it;
+    for (int i = parent[k]; i >= 0; i = parent[i]) {
+      const double a = H(k, i) / H(k, k);
+      for (int j = i; j >= 0; j = parent[j]) H(i, j) -= a * H(k, j);
+      H(k, i) = a;
+    }
+  }
+}
+
+void solve_mass_matrix(const Model& model, const Data& data, Eigen::Ref<VecX> b) {
+  const MatX& H = data.mass_factor;
+  const auto& parent = model.dof_parent;
+  const auto& order = model.dof_order;
+  for (auto it = order.rbegin(); it != order.rend(); ++it) {
+    for (int j = parent[*it]; j >= 0; j = parent[j]) b[j] -= H(*it, j) * b[*it];
+  }
+  for (const int k : order) b[k] /= H(k, k);
+  for (const int k : order) {
+    for (int j = parent[k]; j >= 0; j = parent[j]) b[k] -= H(k, j) * b[j];
+  }
+}
+
+const VecX& forward_dynamics(const Model& model, Data& data, const ConstVecRef& q,
+                             const ConstVecRef& qd, const ConstVecRef& tau) {
+  assert(tau.size() == model.nv);
+  kinematics_position(model, data, q);
+  kinematics_velocity(model, data, qd);
+  rnea(model, data, VecX(), true, data.bias);
+  crba(model, data);
+  factorize_mass_matrix(model, data);
+  data.qdd = tau - data.bias;
+  solve_mass_matrix(model, data, data.qdd);
+  return data.qdd;
+}
+
+Energy energy(const Model& model, Data& data, const ConstVecRef& q, const ConstVecRef& qd) {
+  kinematics_position(model, data, q);
+  kinematics_velocity(model, data, qd);
+  Energy e;
+  for (int b = 0; b < model.nbody(); ++b) {
+    e.kinetic += data.body_spatial_inertia[b].kinetic_energy(data.body_velocity[b]);
+    e.potential -=
+        model.body_mass[b] * model.gravity.dot(data.body_pose[b].apply(model.body_com[b]));
+  }
+  return e;
+}
+
+}  // namespace allmin

@@ -1,0 +1,37 @@
+#include "multibody/root_motion.hpp"
+
+#include "multibody/kinematics.hpp"
+
+namespace allmin {
+
+void set_root_motion(Data& data, const Mat3& R, const Vec3& p, const Vec3& w, const Vec3& v,
+                     const Vec3& dw, const Vec3& a) {
+  data.root_pose = {R, p};
+  const Vec3 w_body = R.transpose() * w, v_body = R.transpose() * v;
+  data.root_twist << w_body, v_body;
+  // Spatial acceleration = d/dt of the body-frame twist: the classical acceleration of the
+  // origin less the w x v part (RBDA section 2.11).
+  data.root_acceleration << R.transpose() * dw, R.transpose() * a - w_body.cross(v_body);
+}
+
+VehicleMotion::VehicleMotion(const Profile& profile, const Mat3& initial_rotation,
+                             const Vec3& initial_position)
+    : a_(profile.times, profile.linear_acceleration),
+      alpha_(profile.times, profile.angular_acceleration),
+      axis_(profile.axis.normalized()),
+      v0_(profile.initial_velocity),
+      p0_(initial_position),
+      w0_(profile.initial_angular_velocity),
+      R0_(initial_rotation) {}
+
+void VehicleMotion::apply(double t, Data& data) const {
+  const Vec3 a = a_.value(t);
+  const Vec3 v = v0_ + a_.integral(t);
+  const Vec3 p = p0_ + v0_ * t + a_.double_integral(t);
+  const double alpha = alpha_.value(t);
+  const double w = w0_ + alpha_.integral(t);
+  const double angle = w0_ * t + alpha_.double_integral(t);
+  set_root_motion(data, axis_rotation(axis_, angle) * R0_, p, axis_ * w, v, axis_ * alpha, a);
+}
+
+}  // namespace allmin
