@@ -39,6 +39,15 @@ constexpr double kAxisNormTolerance = 1e-3;
 // Universal-joint axes must be perpendicular to within rounding of the written digits.
 constexpr double kPerpendicularTolerance = 1e-6;
 
+// 1..3 for +x..+z, -1..-3 for -x..-z, 0 otherwise (see Model::dof_axis_code).
+int axis_code(const Vec3& axis) {
+  for (int k = 0; k < 3; ++k) {
+    if (axis == Vec3::Unit(k)) return k + 1;
+    if (axis == -Vec3::Unit(k)) return -(k + 1);
+  }
+  return 0;
+}
+
 class ModelCompiler {
  public:
   explicit ModelCompiler(const ModelSpec& spec) : spec_(spec) {}
@@ -184,6 +193,7 @@ class ModelCompiler {
       model_.dof_names.push_back(name);
       model_.dof_joint.push_back(-1);
       model_.dof_axis.push_back(i < 3 ? Vec3::Unit(i) : Vec3::Unit(i - 3));
+      model_.dof_axis_code.push_back(0);
       model_.dof_range_lower.push_back(-kInf);
       model_.dof_range_upper.push_back(kInf);
       model_.dof_limit_law.push_back("none");
@@ -243,6 +253,7 @@ class ModelCompiler {
       model_.joint_child.push_back(child);
       model_.joint_location.push_back(location);
       model_.joint_rotation.push_back(j.rotation);
+      model_.joint_rotation_identity.push_back(j.rotation == Mat3::Identity());
       model_.joint_dofadr.push_back(model_.ndof());
       model_.joint_dofnum.push_back(expected_dofs);
       // A free root has one more position coordinate (quaternion) than velocities.
@@ -262,6 +273,7 @@ class ModelCompiler {
         model_.dof_names.push_back(d.name.value);
         model_.dof_joint.push_back(joint_id);
         model_.dof_axis.push_back(axis);
+        model_.dof_axis_code.push_back(axis_code(axis));
         model_.dof_range_lower.push_back(d.lower.value);
         model_.dof_range_upper.push_back(d.upper.value);
         model_.dof_limit_law.push_back(law->first);

@@ -1,6 +1,11 @@
 // The mutable workspace of a Model (MuJoCo's mjData, Pinocchio's Data): inputs that vary
 // over a simulation and everything the computation stages derive from them. Sized once by
 // the constructor; no stage allocates. Each field names the stage that fills it.
+//
+// Spatial quantities are in world coordinates about the world origin (as MuJoCo does): a
+// body's velocity [w; v_O] has v_O the velocity of the body-fixed point at the world origin.
+// Then joint motion subspaces, inertias and forces of all bodies share one frame, and the
+// recursions need no frame changes between parent and child.
 #pragma once
 
 #include <Eigen/Core>
@@ -19,37 +24,40 @@ struct Data {
 
   // ---- Inputs ----------------------------------------------------------------------------
   // Root motion for RootMode::prescribed (set_root_motion, multibody/root_motion.hpp): the
-  // root frame's pose in the world, its twist and spatial acceleration in its own frame.
+  // root frame's pose, its spatial velocity and acceleration (world, about the world origin).
   Transform root_pose;
-  Vec6 root_twist = Vec6::Zero();
+  Vec6 root_velocity = Vec6::Zero();
   Vec6 root_acceleration = Vec6::Zero();
-  // Applied wrenches [moment; force] on each body, in the body frame about its origin
+  // Applied wrenches [moment about the world origin; force] on each body, world frame
   // (multibody/applied_loads.hpp); used by inverse and forward dynamics.
   std::vector<Vec6> body_applied_wrench;
 
   // ---- Constants derived from the model once (constructor) --------------------------------
-  std::vector<RigidInertia> body_spatial_inertia;  // about the body origin, body axes
+  std::vector<Mat3> body_principal_axes;      // rotational inertia about the COM = A diag(d) A^T
+  std::vector<Vec3> body_principal_moments;   // d
+  std::vector<char> body_principal_identity;  // A is the identity (no rotation needed)
 
   // ---- Position stage: kinematics_position() ---------------------------------------------
-  std::vector<Transform> body_in_parent;  // body frame in its parent's frame (root: world)
-  std::vector<Transform> body_pose;       // body frame in the world
-  std::vector<Vec6> dof_motion;           // motion subspace column of each DoF, child frame
+  std::vector<Transform> body_pose;  // body frame in the world
+  std::vector<Vec6> dof_motion;      // motion subspace column of each DoF (world)
 
   // ---- Velocity stage: kinematics_velocity() ---------------------------------------------
-  std::vector<Vec6> body_velocity;  // twist, body frame
-  std::vector<Vec6> body_bias_acc;  // velocity-product acceleration c_J + v x (S qd), body frame
+  std::vector<Vec6> body_velocity;  // spatial velocity (world)
+  std::vector<Vec6> body_bias_acc;  // acceleration from joint velocities alone, sum (v x s qd)
 
   // ---- Dynamics: rnea(), mass_matrix(), forward_dynamics() --------------------------------
-  // Spatial acceleration, body frame (rnea), with gravity as an upward acceleration of the
-  // base (RBDA 5.3): the true acceleration is this minus [0; -R^T g], R the body's rotation.
-  std::vector<Vec6> body_acceleration;
-  std::vector<Vec6> body_force;  // net joint wrench transmitted to each body (rnea)
+  std::vector<RigidInertia> body_world_inertia;      // about the world origin (world_inertias)
   std::vector<RigidInertia> body_composite_inertia;  // subtree inertia (mass_matrix)
-  MatX mass_matrix;                                  // M(q), nv x nv
-  MatX mass_factor;  // M = L^T D L in place (Featherstone's LTDL), forward_dynamics
-  VecX bias;         // C(q, qd): gravity, Coriolis, centrifugal, minus applied loads
-  VecX tau;          // generalized forces (rnea output)
-  VecX qdd;          // accelerations (forward_dynamics output)
+  // Spatial acceleration (world), with gravity as an upward acceleration of the base (RBDA
+  // 5.3): the true acceleration is this minus [0; -g].
+  std::vector<Vec6> body_acceleration;
+  std::vector<Vec6> body_force;  // net wrench transmitted to each body's subtree (rnea)
+  MatX mass_matrix;              // M(q), nv x nv
+  MatX mass_factor;              // M = L^T D L in place (Featherstone's LTDL), forward_dynamics
+  VecX bias;                     // C(q, qd): gravity, Coriolis, centrifugal (minus applied loads
+                                 // in forward_dynamics)
+  VecX tau;                      // generalized forces (inverse_dynamics output)
+  VecX qdd;                      // accelerations (forward_dynamics output)
 };
 
 }  // namespace allmin

@@ -100,14 +100,15 @@ struct Model {
   // Joints (njoint), in file order.
   std::vector<std::string> joint_names;
   std::vector<JointType> joint_type;
-  std::vector<int> joint_parent;     // parent body id
-  std::vector<int> joint_child;      // child body id
-  std::vector<Vec3> joint_location;  // joint centre in the parent frame
-  std::vector<Mat3> joint_rotation;  // joint frame in the parent frame
-  std::vector<int> joint_dofadr;     // first DoF (velocity) index of the joint
-  std::vector<int> joint_dofnum;     // number of DoFs
-  std::vector<int> joint_qposadr;    // first position-coordinate index of the joint
-  std::vector<int> joint_order;      // joint ids, every parent before its children
+  std::vector<int> joint_parent;              // parent body id
+  std::vector<int> joint_child;               // child body id
+  std::vector<Vec3> joint_location;           // joint centre in the parent frame
+  std::vector<Mat3> joint_rotation;           // joint frame in the parent frame
+  std::vector<char> joint_rotation_identity;  // joint_rotation is exactly the identity
+  std::vector<int> joint_dofadr;              // first DoF (velocity) index of the joint
+  std::vector<int> joint_dofnum;              // number of DoFs
+  std::vector<int> joint_qposadr;             // first position-coordinate index of the joint
+  std::vector<int> joint_order;               // joint ids, every parent before its children
 
   // Degrees of freedom (ndof = nv), in file order; a free root's six come first, ordered
   // [vx, vy, vz, wx, wy, wz] (the root body's linear and angular velocity in its own frame).
@@ -119,6 +120,9 @@ struct Model {
   std::vector<int> dof_parent;  // nearest DoF towards the root (-1 at the root)
   std::vector<int> dof_order;   // DoF ids, every parent DoF before its children
   std::vector<Vec3> dof_axis;   // unit axis in the frame the DoF rotates about
+  // dof_axis as a signed coordinate axis: 1, 2, 3 for +x, +y, +z, -1, -2, -3 for -x, -y, -z,
+  // 0 for any other direction (lets kinematics rotate by a cheap column update).
+  std::vector<int> dof_axis_code;
   std::vector<double> dof_range_lower, dof_range_upper;  // rad
   std::vector<std::string> dof_limit_law;
   std::vector<double> dof_limit_k, dof_limit_d;          // N m/rad, N m s/rad (seed eq. 2)

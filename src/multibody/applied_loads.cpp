@@ -11,10 +11,10 @@ void clear_applied_loads(Data& data) {
 void apply_force([[maybe_unused]] const Model& model, Data& data, int body, const Vec3& point,
                  const Vec3& force, Frame force_frame) {
   assert(body >= 0 && body < model.nbody());
-  const Vec3 f =
-      force_frame == Frame::world ? Vec3(data.body_pose[body].R.transpose() * force) : force;
+  const Transform& pose = data.body_pose[body];
+  const Vec3 f = force_frame == Frame::world ? force : Vec3(pose.R * force);
   Vec6& w = data.body_applied_wrench[body];
-  w.head<3>() += point.cross(f);
+  w.head<3>() += pose.apply(point).cross(f);
   w.tail<3>() += f;
 }
 
@@ -22,7 +22,7 @@ void apply_torque([[maybe_unused]] const Model& model, Data& data, int body, con
                   Frame torque_frame) {
   assert(body >= 0 && body < model.nbody());
   data.body_applied_wrench[body].head<3>() +=
-      torque_frame == Frame::world ? Vec3(data.body_pose[body].R.transpose() * torque) : torque;
+      torque_frame == Frame::world ? torque : Vec3(data.body_pose[body].R * torque);
 }
 
 void generalized_applied_forces(const Model& model, Data& data, Eigen::Ref<Eigen::VectorXd> out) {
@@ -34,13 +34,10 @@ void generalized_applied_forces(const Model& model, Data& data, Eigen::Ref<Eigen
     for (int k = first; k < first + model.joint_dofnum[*it]; ++k) {
       out[k] = data.dof_motion[k].dot(data.body_force[child]);
     }
-    data.body_force[model.joint_parent[*it]] +=
-        force_to_parent(data.body_in_parent[child], data.body_force[child]);
+    data.body_force[model.joint_parent[*it]] += data.body_force[child];
   }
-  if (model.root_mode == RootMode::free) {
-    const Vec6& f = data.body_force[model.root_body];
-    out.head<3>() = f.tail<3>();
-    out.segment<3>(3) = f.head<3>();
+  for (int k = 0; k < model.root_nv(); ++k) {
+    out[k] = data.dof_motion[k].dot(data.body_force[model.root_body]);
   }
 }
 

@@ -1,7 +1,8 @@
 // Applied loads (seed eq. 1's external forces F_ext): forces and torques on bodies, given in
-// the world or the body frame, accumulated in data.body_applied_wrench as a wrench about the
-// body origin in body axes. Inverse and forward dynamics include them; generalized_forces()
-// gives their J^T f. Contact (simulation issue) and prescribed loads use these entry points.
+// the world or the body frame, accumulated in data.body_applied_wrench as a world-frame
+// wrench about the world origin. Applying needs kinematics_position (the body's pose). Inverse and
+// forward dynamics include them; generalized_forces() gives their J^T f. Contact (simulation issue)
+// and prescribed loads use these entry points.
 #pragma once
 
 #include "multibody/kinematics.hpp"
@@ -13,7 +14,7 @@ enum class Frame { world, body };
 void clear_applied_loads(Data& data);
 
 // Force `force` acting at `point` (body frame) of `body`; `force_frame` says how `force` is
-// expressed. World-frame forces need kinematics_position first.
+// expressed.
 void apply_force(const Model& model, Data& data, int body, const Vec3& point, const Vec3& force,
                  Frame force_frame);
 

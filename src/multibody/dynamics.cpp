@@ -5,23 +5,52 @@
 namespace allmin {
 namespace {
 
-// Spatial acceleration of the root body in its frame, with gravity as a fictitious upward
-// acceleration of the base (RBDA section 5.3), so that no body needs a gravity force.
+// Body inertias in world axes about the world origin (after kinematics_position):
+// I_com,world = (R A) diag(d) (R A)^T, shifted by the parallel-axis term.
+void world_inertias(const Model& model, Data& data) {
+  for (int b = 0; b < model.nbody(); ++b) {
+    const Transform& pose = data.body_pose[b];
+    const Mat3 axes =
+        data.body_principal_identity[b] ? pose.R : Mat3(pose.R * data.body_principal_axes[b]);
+    const Vec3& d = data.body_principal_moments[b];
+    const double m = model.body_mass[b];
+    const Vec3 c = pose.R * model.body_com[b] + pose.p;
+    RigidInertia& I = data.body_world_inertia[b];
+    I.m = m;
+    I.h = m * c;
+    // sum_i d_i a_i a_i^T + m (|c|^2 1 - c c^T), the six distinct entries written out: a
+    // generic 3x3 product chain costs twice as much here.
+    const double mc2 = m * c.squaredNorm();
+    for (int r = 0; r < 3; ++r) {
+      for (int col = r; col < 3; ++col) {
+        double value = d[0] * axes(r, 0) * axes(col, 0) + d[1] * axes(r, 1) * axes(col, 1) +
+                       d[2] * axes(r, 2) * axes(col, 2) - m * c[r] * c[col];
+        if (r == col) value += mc2;
+        I.I(r, col) = I.I(col, r) = value;
+      }
+    }
+  }
+}
+
+// Spatial acceleration of the root (world), with gravity as a fictitious upward acceleration
+// of the base (RBDA section 5.3), so that no body needs a gravity force.
 Vec6 root_acceleration(const Model& model, const Data& data, const ConstVecRef& qdd, bool has_qdd) {
-  const Transform& pose = data.body_pose[model.root_body];
   Vec6 a = Vec6::Zero();
   if (model.root_mode == RootMode::prescribed) a = data.root_acceleration;
-  if (model.root_mode == RootMode::free && has_qdd) a << qdd.segment<3>(3), qdd.head<3>();
-  a.tail<3>() -= pose.R.transpose() * model.gravity;
+  if (model.root_mode == RootMode::free && has_qdd) {
+    for (int i = 0; i < 6; ++i) a += data.dof_motion[i] * qdd[i];
+  }
+  a.tail<3>() -= model.gravity;
   return a;
 }
 
-// The recursive Newton-Euler algorithm on the current kinematics; `qdd` empty means zero.
-void rnea(const Model& model, Data& data, const ConstVecRef& qdd, bool with_applied, VecX& tau) {
+// The recursive Newton-Euler algorithm in world coordinates on the current kinematics and
+// world inertias; `has_qdd` false means qdd = 0.
+void rnea(const Model& model, Data& data, const ConstVecRef& qdd, bool has_qdd, bool with_applied,
+          VecX& tau) {
   const int root = model.root_body;
-  const bool has_qdd = qdd.size() > 0;
   const auto body_force = [&](int b) {
-    const RigidInertia& I = data.body_spatial_inertia[b];
+    const RigidInertia& I = data.body_world_inertia[b];
     const Vec6& v = data.body_velocity[b];
     Vec6 f = I * data.body_acceleration[b] + cross_force(v, I * v);
     if (with_applied) f -= data.body_applied_wrench[b];
@@ -31,9 +60,7 @@ void rnea(const Model& model, Data& data, const ConstVecRef& qdd, bool with_appl
   body_force(root);
   for (const int j : model.joint_order) {
     const int child = model.joint_child[j];
-    Vec6 a =
-        motion_to_child(data.body_in_parent[child], data.body_acceleration[model.joint_parent[j]]) +
-        data.body_bias_acc[child];
+    Vec6 a = data.body_acceleration[model.joint_parent[j]] + data.body_bias_acc[child];
     if (has_qdd) {
       for (int k = model.joint_dofadr[j]; k < model.joint_dofadr[j] + model.joint_dofnum[j]; ++k) {
         a += data.dof_motion[k] * qdd[k];
@@ -42,63 +69,36 @@ void rnea(const Model& model, Data& data, const ConstVecRef& qdd, bool with_appl
     data.body_acceleration[child] = a;
     body_force(child);
   }
+  // World coordinates: a child's wrench adds to its parent's unchanged.
   for (auto it = model.joint_order.rbegin(); it != model.joint_order.rend(); ++it) {
     const int j = *it;
     const int child = model.joint_child[j];
     for (int k = model.joint_dofadr[j]; k < model.joint_dofadr[j] + model.joint_dofnum[j]; ++k) {
       tau[k] = data.dof_motion[k].dot(data.body_force[child]);
     }
-    data.body_force[model.joint_parent[j]] +=
-        force_to_parent(data.body_in_parent[child], data.body_force[child]);
+    data.body_force[model.joint_parent[j]] += data.body_force[child];
   }
-  if (model.root_mode == RootMode::free) {
-    tau.head<3>() = data.body_force[root].tail<3>();
-    tau.segment<3>(3) = data.body_force[root].head<3>();
-  }
+  for (int k = 0; k < model.root_nv(); ++k) tau[k] = data.dof_motion[k].dot(data.body_force[root]);
 }
 
-}  // namespace
-
-const VecX& inverse_dynamics(const Model& model, Data& data, const ConstVecRef& q,
-                             const ConstVecRef& qd, const ConstVecRef& qdd) {
-  assert(qdd.size() == model.nv);
-  kinematics_position(model, data, q);
-  kinematics_velocity(model, data, qd);
-  rnea(model, data, qdd, true, data.tau);
-  return data.tau;
-}
-
-const VecX& bias_forces(const Model& model, Data& data, const ConstVecRef& q,
-                        const ConstVecRef& qd) {
-  kinematics_position(model, data, q);
-  kinematics_velocity(model, data, qd);
-  rnea(model, data, VecX(), false, data.bias);
-  return data.bias;
-}
-
-namespace {
-
-// CRBA on the current kinematics (RBDA section 6.2).
+// CRBA in world coordinates (RBDA section 6.2): the force F = Ic s of a DoF needs no
+// transformation on its way up the tree.
 void crba(const Model& model, Data& data) {
   MatX& M = data.mass_matrix;
   for (int b = 0; b < model.nbody(); ++b)
-    data.body_composite_inertia[b] = data.body_spatial_inertia[b];
+    data.body_composite_inertia[b] = data.body_world_inertia[b];
   for (auto it = model.joint_order.rbegin(); it != model.joint_order.rend(); ++it) {
-    const int child = model.joint_child[*it];
     data.body_composite_inertia[model.joint_parent[*it]] +=
-        data.body_composite_inertia[child].to_parent(data.body_in_parent[child]);
+        data.body_composite_inertia[model.joint_child[*it]];
   }
   const int root = model.root_body;
   for (const int j : model.joint_order) {
     const int child = model.joint_child[j];
     const int first = model.joint_dofadr[j], count = model.joint_dofnum[j];
     for (int k = first; k < first + count; ++k) {
-      Vec6 F = data.body_composite_inertia[child] * data.dof_motion[k];
+      const Vec6 F = data.body_composite_inertia[child] * data.dof_motion[k];
       for (int l = first; l <= k; ++l) M(k, l) = M(l, k) = data.dof_motion[l].dot(F);
-      // Carry the force up the tree: M(k, l) for every ancestor DoF l.
-      for (int b = child; b != root;) {
-        F = force_to_parent(data.body_in_parent[b], F);
-        b = model.body_parent[b];
+      for (int b = model.joint_parent[j]; b >= 0; b = model.body_parent[b]) {
         const int bj = model.body_joint[b];
         const int bfirst = bj >= 0 ? model.joint_dofadr[bj] : 0;
         const int bcount = bj >= 0 ? model.joint_dofnum[bj] : model.root_nv();
@@ -115,8 +115,28 @@ void crba(const Model& model, Data& data) {
 
 }  // namespace
 
+const VecX& inverse_dynamics(const Model& model, Data& data, const ConstVecRef& q,
+                             const ConstVecRef& qd, const ConstVecRef& qdd) {
+  assert(qdd.size() == model.nv);
+  kinematics_position(model, data, q);
+  kinematics_velocity(model, data, qd);
+  world_inertias(model, data);
+  rnea(model, data, qdd, true, true, data.tau);
+  return data.tau;
+}
+
+const VecX& bias_forces(const Model& model, Data& data, const ConstVecRef& q,
+                        const ConstVecRef& qd) {
+  kinematics_position(model, data, q);
+  kinematics_velocity(model, data, qd);
+  world_inertias(model, data);
+  rnea(model, data, qd, false, false, data.bias);
+  return data.bias;
+}
+
 const MatX& mass_matrix(const Model& model, Data& data, const ConstVecRef& q) {
   kinematics_position(model, data, q);
+  world_inertias(model, data);
   crba(model, data);
   return data.mass_matrix;
 }
@@ -155,7 +175,8 @@ const VecX& forward_dynamics(const Model& model, Data& data, const ConstVecRef& 
   assert(tau.size() == model.nv);
   kinematics_position(model, data, q);
   kinematics_velocity(model, data, qd);
-  rnea(model, data, VecX(), true, data.bias);
+  world_inertias(model, data);
+  rnea(model, data, qd, false, true, data.bias);
   crba(model, data);
   factorize_mass_matrix(model, data);
   data.qdd = tau - data.bias;
@@ -166,11 +187,11 @@ const VecX& forward_dynamics(const Model& model, Data& data, const ConstVecRef& 
 Energy energy(const Model& model, Data& data, const ConstVecRef& q, const ConstVecRef& qd) {
   kinematics_position(model, data, q);
   kinematics_velocity(model, data, qd);
+  world_inertias(model, data);
   Energy e;
   for (int b = 0; b < model.nbody(); ++b) {
-    e.kinetic += data.body_spatial_inertia[b].kinetic_energy(data.body_velocity[b]);
-    e.potential -=
-        model.body_mass[b] * model.gravity.dot(data.body_pose[b].apply(model.body_com[b]));
+    e.kinetic += data.body_world_inertia[b].kinetic_energy(data.body_velocity[b]);
+    e.potential -= model.gravity.dot(data.body_world_inertia[b].h);
   }
   return e;
 }

@@ -6,8 +6,20 @@
 
 namespace allmin {
 
+namespace {
+
+// sin and cos of one angle in one libm call (glibc's sincos: about the price of one of them;
+// they are close to half the cost of the position stage).
+inline void sin_cos(double angle, double& s, double& c) {
+  ::sincos(angle, &s, &c);
+}
+
+}  // namespace
+
 Mat3 axis_rotation(const Vec3& axis, double angle) {
-  const double s = std::sin(angle), c = std::cos(angle), t = 1 - c;
+  double s, c;
+  sin_cos(angle, s, c);
+  const double t = 1 - c;
   const double x = axis.x(), y = axis.y(), z = axis.z();
   Mat3 R;
   R << t * x * x + c, t * x * y - s * z, t * x * z + s * y,  //
@@ -16,83 +28,117 @@ Mat3 axis_rotation(const Vec3& axis, double angle) {
   return R;
 }
 
+namespace {
+
+// R <- R * Rot(axis, angle). For a coordinate axis only two columns change (12 flops instead
+// of a matrix product).
+void rotate_in_place(Mat3& R, const Vec3& axis, int axis_code, double angle) {
+  if (axis_code == 0) {
+    R = R * axis_rotation(axis, angle);
+    return;
+  }
+  double s, c;
+  sin_cos(angle, s, c);
+  if (axis_code < 0) s = -s;
+  // Columns (i, j) rotate in their plane: R Rot_k = [.., c r_i + s r_j, .., -s r_i + c r_j, ..]
+  // with (i, j) = (1, 2) for x, (2, 0) for y, (0, 1) for z.
+  static constexpr int kFirst[3] = {1, 2, 0}, kSecond[3] = {2, 0, 1};
+  const int k = (axis_code > 0 ? axis_code : -axis_code) - 1;
+  double* ri = R.col(kFirst[k]).data();
+  double* rj = R.col(kSecond[k]).data();
+  for (int e = 0; e < 3; ++e) {
+    const double a = ri[e], b = rj[e];
+    ri[e] = c * a + s * b;
+    rj[e] = c * b - s * a;
+  }
+}
+
+// World motion subspace of a rotation about the world-frame unit axis `w` through `point`.
+inline Vec6 rotation_motion(const Vec3& w, const Vec3& point) {
+  Vec6 s;
+  s << w, point.cross(w);
+  return s;
+}
+
+}  // namespace
+
 void kinematics_position(const Model& model, Data& data, const ConstVecRef& q) {
   assert(q.size() == model.nq);
   const int root = model.root_body;
-  Transform& root_x = data.body_in_parent[root];
+  Transform& root_pose = data.body_pose[root];
   switch (model.root_mode) {
     case RootMode::fixed:
-      root_x = {model.root_rotation, model.root_position};
+      root_pose = {model.root_rotation, model.root_position};
       break;
     case RootMode::prescribed:
-      root_x = data.root_pose;
+      root_pose = data.root_pose;
       break;
-    case RootMode::free:
+    case RootMode::free: {
       // Normalised here so that integration drift of the quaternion never skews the pose.
-      root_x.R = Eigen::Quaterniond(q[3], q[4], q[5], q[6]).normalized().toRotationMatrix();
-      root_x.p = q.head<3>();
+      root_pose.R = Eigen::Quaterniond(q[3], q[4], q[5], q[6]).normalized().toRotationMatrix();
+      root_pose.p = q.head<3>();
+      // Velocity [v; w] in the root frame: linear columns move the body, angular columns
+      // rotate it about its origin.
+      for (int i = 0; i < 3; ++i) {
+        data.dof_motion[i] << Vec3::Zero(), root_pose.R.col(i);
+        data.dof_motion[3 + i] = rotation_motion(root_pose.R.col(i), root_pose.p);
+      }
       break;
+    }
   }
-  data.body_pose[root] = root_x;
 
   for (const int j : model.joint_order) {
-    const int child = model.joint_child[j];
+    const Transform& parent = data.body_pose[model.joint_parent[j]];
     const int dof = model.joint_dofadr[j];
     const int qi = model.joint_qposadr[j];
-    Mat3 R = model.joint_rotation[j];
-    switch (model.joint_type[j]) {
-      case JointType::revolute:
-        R = R * axis_rotation(model.dof_axis[dof], q[qi]);
-        data.dof_motion[dof] << model.dof_axis[dof], Vec3::Zero();
-        break;
-      case JointType::universal: {
-        // R = R(a1, q1) R(a2, q2): the first axis, seen from the child, turns with q2.
-        const Mat3 R2 = axis_rotation(model.dof_axis[dof + 1], q[qi + 1]);
-        R = R * axis_rotation(model.dof_axis[dof], q[qi]) * R2;
-        data.dof_motion[dof] << R2.transpose() * model.dof_axis[dof], Vec3::Zero();
-        data.dof_motion[dof + 1] << model.dof_axis[dof + 1], Vec3::Zero();
-        break;
-      }
-      case JointType::fixed:
-        break;
+    Transform& pose = data.body_pose[model.joint_child[j]];
+    pose.p = parent.R * model.joint_location[j] + parent.p;
+    pose.R = model.joint_rotation_identity[j] ? parent.R : Mat3(parent.R * model.joint_rotation[j]);
+    // Each DoF rotates about its axis fixed in the frame turned by the DoFs before it
+    // (a universal joint's R = R(a1, q1) R(a2, q2)).
+    for (int k = 0; k < model.joint_dofnum[j]; ++k) {
+      const Vec3& axis = model.dof_axis[dof + k];
+      const int code = model.dof_axis_code[dof + k];
+      const Vec3 axis_world = code == 0  ? Vec3(pose.R * axis)
+                              : code > 0 ? Vec3(pose.R.col(code - 1))
+                                         : Vec3(-pose.R.col(-code - 1));
+      data.dof_motion[dof + k] = rotation_motion(axis_world, pose.p);
+      rotate_in_place(pose.R, axis, code, q[qi + k]);
     }
-    data.body_in_parent[child] = {R, model.joint_location[j]};
-    data.body_pose[child] = data.body_pose[model.joint_parent[j]] * data.body_in_parent[child];
   }
 }
 
 void kinematics_velocity(const Model& model, Data& data, const ConstVecRef& qd) {
   assert(qd.size() == model.nv);
   const int root = model.root_body;
+  Vec6& root_velocity = data.body_velocity[root];
   data.body_bias_acc[root].setZero();
   switch (model.root_mode) {
     case RootMode::fixed:
-      data.body_velocity[root].setZero();
+      root_velocity.setZero();
       break;
     case RootMode::prescribed:
-      data.body_velocity[root] = data.root_twist;
+      root_velocity = data.root_velocity;
       break;
     case RootMode::free:
-      data.body_velocity[root] << qd.segment<3>(3), qd.head<3>();
+      // The root's motion columns move with it: their rate is v x (S qd) = v x v = 0.
+      root_velocity.setZero();
+      for (int i = 0; i < 6; ++i) root_velocity += data.dof_motion[i] * qd[i];
       break;
   }
   for (const int j : model.joint_order) {
     const int child = model.joint_child[j];
-    const int dof = model.joint_dofadr[j];
-    Vec6 joint_velocity = Vec6::Zero();
-    for (int k = 0; k < model.joint_dofnum[j]; ++k) {
-      joint_velocity += data.dof_motion[dof + k] * qd[dof + k];
+    Vec6 v = data.body_velocity[model.joint_parent[j]];
+    Vec6 c = Vec6::Zero();
+    // A DoF's axis is fixed in the frame that moves with the velocity before it (equally,
+    // after it), so its column changes at the rate v x s.
+    for (int k = model.joint_dofadr[j]; k < model.joint_dofadr[j] + model.joint_dofnum[j]; ++k) {
+      const Vec6 joint_velocity = data.dof_motion[k] * qd[k];
+      v += joint_velocity;
+      c += cross_motion(v, joint_velocity);
     }
-    Vec6& v = data.body_velocity[child];
-    v = motion_to_child(data.body_in_parent[child], data.body_velocity[model.joint_parent[j]]) +
-        joint_velocity;
-    Vec6& c = data.body_bias_acc[child];
-    c = cross_motion(v, joint_velocity);
-    if (model.joint_type[j] == JointType::universal) {
-      // d/dt of the first motion column: (S1 x a2) qd1 qd2.
-      c.head<3>() +=
-          data.dof_motion[dof].head<3>().cross(model.dof_axis[dof + 1]) * qd[dof] * qd[dof + 1];
-    }
+    data.body_velocity[child] = v;
+    data.body_bias_acc[child] = c;
   }
 }
 
@@ -106,20 +152,18 @@ Vec3 center_of_mass(const Model& model, const Data& data) {
 
 namespace {
 
-// Columns of the world-frame Jacobian [angular; linear at `point`] of every DoF between
+// World-frame Jacobian columns [angular; linear velocity of `point`] of every DoF between
 // `body` and the world; `sink(dof, angular, linear)` receives them.
 template <class Sink>
 void jacobian_columns(const Model& model, const Data& data, int body, const Vec3& point,
                       Sink&& sink) {
   for (int b = body; b >= 0; b = model.body_parent[b]) {
-    const Transform& pose = data.body_pose[b];
     const int j = model.body_joint[b];
     const int first = j >= 0 ? model.joint_dofadr[j] : 0;
     const int count = j >= 0 ? model.joint_dofnum[j] : model.root_nv();
     for (int dof = first; dof < first + count; ++dof) {
       const Vec6& s = data.dof_motion[dof];
-      const Vec3 w = pose.R * s.head<3>();
-      sink(dof, w, Vec3(pose.R * s.tail<3>() + w.cross(point - pose.p)));
+      sink(dof, s.head<3>(), Vec3(s.tail<3>() + s.head<3>().cross(point)));
     }
   }
 }
@@ -140,6 +184,11 @@ void body_jacobian(const Model& model, const Data& data, int body, Eigen::Ref<Ei
   jacobian_columns(
       model, data, body, data.body_pose[body].p,
       [&](int dof, const Vec3& angular, const Vec3& linear) { J.col(dof) << angular, linear; });
+}
+
+Vec3 point_velocity(const Data& data, int body, const Vec3& point_world) {
+  const Vec6& v = data.body_velocity[body];
+  return v.tail<3>() + v.head<3>().cross(point_world);
 }
 
 }  // namespace allmin

@@ -25,6 +25,9 @@ void point_jacobian(const Model& model, const Data& data, int body, const Vec3& 
 // Jacobian of the body's [angular velocity; velocity of its origin], world frame, 6 x nv.
 void body_jacobian(const Model& model, const Data& data, int body, Eigen::Ref<Eigen::MatrixXd> J);
 
+// World velocity of the body-fixed point at `point_world` (after kinematics_velocity).
+Vec3 point_velocity(const Data& data, int body, const Vec3& point_world);
+
 // Rotation by `angle` about the unit vector `axis` (Rodrigues).
 Mat3 axis_rotation(const Vec3& axis, double angle);
 

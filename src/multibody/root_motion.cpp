@@ -7,11 +7,10 @@ namespace allmin {
 void set_root_motion(Data& data, const Mat3& R, const Vec3& p, const Vec3& w, const Vec3& v,
                      const Vec3& dw, const Vec3& a) {
   data.root_pose = {R, p};
-  const Vec3 w_body = R.transpose() * w, v_body = R.transpose() * v;
-  data.root_twist << w_body, v_body;
-  // Spatial acceleration = d/dt of the body-frame twist: the classical acceleration of the
-  // origin less the w x v part (RBDA section 2.11).
-  data.root_acceleration << R.transpose() * dw, R.transpose() * a - w_body.cross(v_body);
+  // Spatial velocity about the world origin: the body-fixed point there moves at v - w x p.
+  data.root_velocity << w, v - w.cross(p);
+  // Its time derivative (the world frame does not move): a - dw x p - w x v.
+  data.root_acceleration << dw, a - dw.cross(p) - w.cross(v);
 }
 
 VehicleMotion::VehicleMotion(const Profile& profile, const Mat3& initial_rotation,

@@ -1,5 +1,5 @@
 // A root whose motion is prescribed (RootMode::prescribed): the root body rides on a moving
-// frame, e.g. a vehicle seat that brakes or swerves. Its pose, twist and spatial
+// frame, e.g. a vehicle seat that brakes or swerves. Its pose, spatial velocity and
 // acceleration enter kinematics and dynamics through data.root_*.
 #pragma once
 

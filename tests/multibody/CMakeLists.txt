@@ -11,6 +11,7 @@ add_executable(multibody_tests
   root_motion_test.cpp
 )
 target_link_libraries(multibody_tests PRIVATE allmin_lib GTest::gtest_main allmin_warnings)
+target_include_directories(multibody_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_compile_definitions(multibody_tests PRIVATE ${ALLMIN_TEST_DEFINITIONS})
 gtest_discover_tests(multibody_tests DISCOVERY_TIMEOUT 30)
 
@@ -21,5 +22,6 @@ set_target_properties(simbody_oracle_tests PROPERTIES CXX_STANDARD 17)
 target_include_directories(simbody_oracle_tests SYSTEM PRIVATE ${Simbody_INCLUDE_DIR})
 target_link_libraries(simbody_oracle_tests PRIVATE allmin_lib GTest::gtest_main allmin_warnings
                                                    ${Simbody_LIBRARIES})
+target_include_directories(simbody_oracle_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_compile_definitions(simbody_oracle_tests PRIVATE ${ALLMIN_TEST_DEFINITIONS})
 gtest_discover_tests(simbody_oracle_tests DISCOVERY_TIMEOUT 30)

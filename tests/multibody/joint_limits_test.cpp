@@ -1,9 +1,9 @@
 // Seed eq. 2 and its sign in the equation of motion.
 #include <gtest/gtest.h>
 
-#include "../model/test_files.hpp"
 #include "joint_limits/joint_limits.hpp"
 #include "model/load_model.hpp"
+#include "test_files.hpp"
 
 namespace allmin {
 namespace {

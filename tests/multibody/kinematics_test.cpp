@@ -104,10 +104,10 @@ TEST(Kinematics, JacobiansAndTwistsMatchFiniteDifferences) {
         const Vec3 w_fd(W(2, 1), W(0, 2), W(1, 0));
         body_jacobian(model, data, b, Jb);
         EXPECT_LT((Jb.topRows<3>() * qd - w_fd).norm(), 1e-8);
-        // The twist of kinematics_velocity agrees with the Jacobian.
-        const Vec6& twist = data.body_velocity[b];
-        EXPECT_LT((data.body_pose[b].R * twist.head<3>() - w_fd).norm(), 1e-8);
-        EXPECT_LT((data.body_pose[b].R * twist.tail<3>() - Jb.bottomRows<3>() * qd).norm(), 1e-12);
+        // The spatial velocity of kinematics_velocity agrees with the Jacobian.
+        EXPECT_LT((data.body_velocity[b].head<3>() - w_fd).norm(), 1e-8);
+        EXPECT_LT((point_velocity(data, b, data.body_pose[b].p) - Jb.bottomRows<3>() * qd).norm(),
+                  1e-12);
       }
     }
   }

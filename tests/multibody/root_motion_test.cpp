@@ -45,12 +45,14 @@ TEST(VehicleMotion, TwistAndAccelerationAreDerivativesOfThePose) {
     const Mat3& R = b.root_pose.R;
     // Linear velocity of the origin, world frame.
     const Vec3 v_fd = (c.root_pose.p - a.root_pose.p) / (2 * h);
-    EXPECT_LT((R * b.root_twist.tail<3>() - v_fd).norm(), 1e-7);
     const Mat3 W = (c.root_pose.R - a.root_pose.R) / (2 * h) * R.transpose();
-    EXPECT_LT((R * b.root_twist.head<3>() - Vec3(W(2, 1), W(0, 2), W(1, 0))).norm(), 1e-7);
-    // Spatial acceleration = d/dt of the body-frame twist.
-    const Vec6 dtwist = (c.root_twist - a.root_twist) / (2 * h);
-    EXPECT_LT((b.root_acceleration - dtwist).norm(), 1e-6);
+    const Vec3 w_fd(W(2, 1), W(0, 2), W(1, 0));
+    EXPECT_LT((b.root_velocity.head<3>() - w_fd).norm(), 1e-7);
+    // The spatial velocity's linear part is that of the body-fixed point at the world origin.
+    EXPECT_LT((b.root_velocity.tail<3>() + w_fd.cross(b.root_pose.p) - v_fd).norm(), 1e-7);
+    // World-frame spatial acceleration = d/dt of the spatial velocity.
+    const Vec6 dv = (c.root_velocity - a.root_velocity) / (2 * h);
+    EXPECT_LT((b.root_acceleration - dv).norm(), 1e-6);
   }
 }
 

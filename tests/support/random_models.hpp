@@ -8,8 +8,8 @@
 #include <sstream>
 #include <string>
 
-#include "../model/test_files.hpp"
 #include "model/load_model.hpp"
+#include "test_files.hpp"
 
 namespace allmin::test {
 

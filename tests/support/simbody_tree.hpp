@@ -126,7 +126,48 @@ class SimbodyTree {
     return T.transpose() * (to_eigen(udot) - Tdot_v());
   }
 
+  // For timing Simbody's own work (fixed roots only, where each DoF is one q and one u):
+  // set q, u and the mobility forces, realize through Dynamics, solve for udot.
+  double forward_dynamics_raw(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                              const Eigen::VectorXd& tau) {
+    set_raw(q, &qd);
+    for (int d = 0; d < model_.nv; ++d) mobility_forces_[u_of_dof_[d]] = tau[d];
+    system_.realize(state_, SimTK::Stage::Dynamics);
+    matter_.calcAccelerationIgnoringConstraints(
+        state_, mobility_forces_, system_.getRigidBodyForces(state_, SimTK::Stage::Dynamics), udot_,
+        A_GB_);
+    return udot_[0];
+  }
+
+  double mass_matrix_raw(const Eigen::VectorXd& q) {
+    set_raw(q, nullptr);
+    system_.realize(state_, SimTK::Stage::Position);
+    matter_.calcM(state_, M_);
+    return M_(0, 0);
+  }
+
  private:
+  void set_raw(const Eigen::VectorXd& q, const Eigen::VectorXd* qd) {
+    if (u_of_dof_.empty()) {
+      for (int d = 0; d < model_.nv; ++d) {
+        const int j = model_.dof_joint[d];
+        u_of_dof_.push_back(mobods_[model_.joint_child[j]].getFirstUIndex(state_) +
+                            (d - model_.joint_dofadr[j]));
+      }
+      mobility_forces_.resize(matter_.getNumMobilities());
+      mobility_forces_ = 0;
+    }
+    // Through MobilizedBody's (library) setters: code that inlines State's invalidation into
+    // this translation unit (State::updQ) crashes with Debian's Simbody 3.7 build.
+    for (int d = 0; d < model_.nv; ++d) {
+      const int j = model_.dof_joint[d];
+      const SimTK::MobilizedBody& mobod = mobods_[model_.joint_child[j]];
+      const int k = d - model_.joint_dofadr[j];
+      mobod.setOneQ(state_, SimTK::MobilizerQIndex(k), q[d]);
+      if (qd != nullptr) mobod.setOneU(state_, SimTK::MobilizerUIndex(k), (*qd)[d]);
+    }
+  }
+
   static SimTK::Vec3 to_simtk(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
   static SimTK::Transform transform(const Mat3& R, const Vec3& p) {
     SimTK::Mat33 m;
@@ -198,6 +239,10 @@ class SimbodyTree {
   SimTK::State state_;
   Mat3 R_root_ = Mat3::Identity();
   Eigen::VectorXd qd_;
+  std::vector<int> u_of_dof_;
+  SimTK::Vector mobility_forces_, udot_;
+  SimTK::Vector_<SimTK::SpatialVec> A_GB_;
+  SimTK::Matrix M_;
 };
 
 }  // namespace allmin::test

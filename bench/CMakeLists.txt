@@ -1,0 +1,16 @@
+# Google Benchmark suite: `build/bench/allmin_bench` (see bench/README.md).
+find_package(Simbody CONFIG QUIET)
+
+add_executable(allmin_bench dynamics_bench.cpp)
+target_link_libraries(allmin_bench PRIVATE allmin_lib benchmark::benchmark_main allmin_warnings)
+target_include_directories(allmin_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+target_compile_definitions(allmin_bench PRIVATE ALLMIN_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
+
+if(Simbody_FOUND)
+  # The peer, in the same executable so both are measured in the same run. Simbody 3.7's
+  # headers need C++17 (see tests/multibody/CMakeLists.txt).
+  target_sources(allmin_bench PRIVATE simbody_peer_bench.cpp)
+  set_source_files_properties(simbody_peer_bench.cpp PROPERTIES COMPILE_OPTIONS "-std=c++17")
+  target_include_directories(allmin_bench SYSTEM PRIVATE ${Simbody_INCLUDE_DIR})
+  target_link_libraries(allmin_bench PRIVATE ${Simbody_LIBRARIES})
+endif()
