@@ -4,9 +4,13 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <Eigen/Geometry>
+#include <cmath>
 #include <optional>
 
+#include "joint_limits/joint_limits.hpp"
 #include "model/load_model.hpp"
+#include "multibody/dynamics.hpp"
 
 namespace py = pybind11;
 using allmin::Model;
@@ -59,6 +63,40 @@ py::dict muscle_parameters(const Model& m, const std::string& name) {
   d["D_SE"] = p.D_SE;
   d["R_SE"] = p.R_SE;
   return d;
+}
+
+// A 1-D float array of the given length with finite entries, or a ValueError naming it.
+Eigen::VectorXd vector_arg(const py::array_t<double, py::array::c_style | py::array::forcecast>& a,
+                           const char* name, int size, const char* size_name) {
+  if (a.ndim() != 1 || a.shape(0) != size) {
+    throw py::value_error(std::string(name) + " must be a 1-D array of " + std::to_string(size) +
+                          " entries (" + size_name + "), got shape (" +
+                          (a.ndim() == 0 ? std::string() : std::to_string(a.shape(0))) +
+                          (a.ndim() > 1 ? ", ...)" : ")"));
+  }
+  Eigen::VectorXd v = Eigen::Map<const Eigen::VectorXd>(a.data(), size);
+  for (int i = 0; i < size; ++i) {
+    if (!std::isfinite(v[i])) {
+      throw py::value_error(std::string(name) + "[" + std::to_string(i) + "] is not finite");
+    }
+  }
+  return v;
+}
+
+using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+py::array_t<double> to_numpy(const Eigen::VectorXd& v) {
+  py::array_t<double> out(v.size());
+  std::copy(v.data(), v.data() + v.size(), out.mutable_data());
+  return out;
+}
+
+py::array_t<double> to_numpy(const Eigen::MatrixXd& m) {
+  py::array_t<double> out({m.rows(), m.cols()});
+  auto view = out.mutable_unchecked<2>();
+  for (Eigen::Index r = 0; r < m.rows(); ++r)
+    for (Eigen::Index c = 0; c < m.cols(); ++c) view(r, c) = m(r, c);
+  return out;
 }
 
 }  // namespace
@@ -196,6 +234,100 @@ PYBIND11_MODULE(_allmin, m) {
                                d["k"] = s.activation.k;
                                return d;
                              })
+      .def_readonly("nq", &Model::nq, "number of position coordinates (20; 27 with a free root)")
+      .def_readonly("nv", &Model::nv, "number of velocity coordinates = DoFs")
+      .def(
+          "neutral_q",
+          [](const Model& s) {
+            Eigen::VectorXd q = Eigen::VectorXd::Zero(s.nq);
+            if (s.root_mode == allmin::RootMode::free) {
+              q.head<3>() = s.root_position;
+              const Eigen::Quaterniond r(s.root_rotation);
+              q.segment<4>(3) << r.w(), r.x(), r.y(), r.z();
+            }
+            return to_numpy(q);
+          },
+          "q of the neutral posture (all joint angles zero; a free root at its model pose)")
+      .def(
+          "mass_matrix",
+          [](const Model& s, const Array& q) {
+            allmin::Data d(s);
+            return to_numpy(allmin::mass_matrix(s, d, vector_arg(q, "q", s.nq, "nq")));
+          },
+          py::arg("q"), "M(q), nv x nv (seed eq. 1)")
+      .def(
+          "bias_forces",
+          [](const Model& s, const Array& q, const Array& qd) {
+            allmin::Data d(s);
+            return to_numpy(allmin::bias_forces(s, d, vector_arg(q, "q", s.nq, "nq"),
+                                                vector_arg(qd, "qd", s.nv, "nv")));
+          },
+          py::arg("q"), py::arg("qd"),
+          "C(q, qd) of seed eq. 1: gravity, Coriolis and centrifugal generalized forces")
+      .def(
+          "forward_dynamics",
+          [](const Model& s, const Array& q, const Array& qd, const Array& tau) {
+            allmin::Data d(s);
+            return to_numpy(allmin::forward_dynamics(s, d, vector_arg(q, "q", s.nq, "nq"),
+                                                     vector_arg(qd, "qd", s.nv, "nv"),
+                                                     vector_arg(tau, "tau", s.nv, "nv")));
+          },
+          py::arg("q"), py::arg("qd"), py::arg("tau"), "qdd = M^-1 (tau - C)")
+      .def(
+          "inverse_dynamics",
+          [](const Model& s, const Array& q, const Array& qd, const Array& qdd) {
+            allmin::Data d(s);
+            return to_numpy(allmin::inverse_dynamics(s, d, vector_arg(q, "q", s.nq, "nq"),
+                                                     vector_arg(qd, "qd", s.nv, "nv"),
+                                                     vector_arg(qdd, "qdd", s.nv, "nv")));
+          },
+          py::arg("q"), py::arg("qd"), py::arg("qdd"), "tau = M qdd + C")
+      .def(
+          "body_poses",
+          [](const Model& s, const Array& q) {
+            allmin::Data d(s);
+            allmin::kinematics_position(s, d, vector_arg(q, "q", s.nq, "nq"));
+            std::vector<allmin::Vec3> positions;
+            std::vector<allmin::Mat3> rotations;
+            for (const auto& pose : d.body_pose) {
+              positions.push_back(pose.p);
+              rotations.push_back(pose.R);
+            }
+            return py::make_tuple(vec3_rows(positions), mat3_stack(rotations));
+          },
+          py::arg("q"),
+          "(positions (n_bodies, 3), rotations (n_bodies, 3, 3)) of every body frame in the "
+          "world, in body order")
+      .def(
+          "energy",
+          [](const Model& s, const Array& q, const Array& qd) {
+            allmin::Data d(s);
+            const allmin::Energy e = allmin::energy(s, d, vector_arg(q, "q", s.nq, "nq"),
+                                                    vector_arg(qd, "qd", s.nv, "nv"));
+            py::dict out;
+            out["kinetic"] = e.kinetic;
+            out["potential"] = e.potential;
+            out["total"] = e.kinetic + e.potential;
+            return out;
+          },
+          py::arg("q"), py::arg("qd"), "kinetic and gravitational potential energy, J")
+      .def(
+          "center_of_mass",
+          [](const Model& s, const Array& q) {
+            allmin::Data d(s);
+            allmin::kinematics_position(s, d, vector_arg(q, "q", s.nq, "nq"));
+            return vec3_rows({allmin::center_of_mass(s, d)}).reshape({3});
+          },
+          py::arg("q"), "whole-body centre of mass in the world, m")
+      .def(
+          "joint_limit_forces",
+          [](const Model& s, const Array& q, const Array& qd) {
+            Eigen::VectorXd out(s.nv);
+            allmin::joint_limit_forces(s, vector_arg(q, "q", s.nq, "nq"),
+                                       vector_arg(qd, "qd", s.nv, "nv"), out);
+            return to_numpy(out);
+          },
+          py::arg("q"), py::arg("qd"), "generalized joint-limit forces -f_lmt of seed eq. 2")
       .def("__repr__", [](const Model& s) {
         return "<allmin.Model '" + s.name + "': " + std::to_string(s.nbody()) + " bodies, " +
                std::to_string(s.njoint()) + " joints, " + std::to_string(s.ndof()) + " DoFs, " +
