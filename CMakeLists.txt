@@ -53,6 +53,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(Boost 1.74 REQUIRED)  # header-only Boost.Math root finders (TOMS 748)
 
 # Where the bundled model files live: the source tree for builds, share/allmin when installed.
 set(ALLMIN_SOURCE_MODEL_DIR "${CMAKE_CURRENT_SOURCE_DIR}/models")

@@ -1,5 +1,5 @@
 # The allmin library. Folders follow the seed's sections: model/ (section 4, model parameters,
-# and the model file loader, Model and Data), multibody/ (1), joint_limits/ (2), later
+# and the model file loader, Model and Data), multibody/ (1), joint_limits/ (2),
 # muscles/ (3); math/ holds spatial algebra and small numeric helpers.
 add_library(allmin_lib
   model/model.cpp
@@ -13,10 +13,15 @@ add_library(allmin_lib
   multibody/applied_loads.cpp
   multibody/root_motion.cpp
   joint_limits/joint_limits.cpp
+  muscles/mtu.cpp
+  muscles/activation.cpp
+  muscles/muscle_path.cpp
+  muscles/muscle_forces.cpp
+  muscles/equilibrium.cpp
 )
 set_target_properties(allmin_lib PROPERTIES OUTPUT_NAME allmin)
 target_include_directories(allmin_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(allmin_lib PUBLIC Eigen3::Eigen PRIVATE yaml-cpp allmin_warnings)
+target_link_libraries(allmin_lib PUBLIC Eigen3::Eigen PRIVATE yaml-cpp Boost::headers allmin_warnings)
 target_compile_definitions(allmin_lib PRIVATE
   ALLMIN_SOURCE_MODEL_DIR="${ALLMIN_SOURCE_MODEL_DIR}"
   ALLMIN_INSTALL_MODEL_DIR="${ALLMIN_INSTALL_MODEL_DIR}")

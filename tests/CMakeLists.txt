@@ -1,5 +1,6 @@
 add_subdirectory(model)
 add_subdirectory(multibody)
+add_subdirectory(muscles)
 
 if(ALLMIN_PYTHON)
   # The pytest suite (Debian's python3-pytest, for the interpreter the module is built for).

@@ -12,6 +12,7 @@
 
 #include "model/load_model.hpp"
 #include "model/parse_model.hpp"
+#include "muscles/mtu.hpp"
 
 #ifndef ALLMIN_SOURCE_MODEL_DIR
 #define ALLMIN_SOURCE_MODEL_DIR ""
@@ -60,6 +61,7 @@ class ModelCompiler {
     compile_root();
     compile_joints();
     compile_tree();
+    for (int b = 0; b < model_.nbody(); ++b) model_.body_depth.push_back(depth_of(b));
     compile_muscles();
     return std::move(model_);
   }
@@ -427,6 +429,7 @@ class ModelCompiler {
       model_.muscle_names.push_back(m.name.value);
       model_.muscle_type.push_back(m.type);
       model_.muscle_params.push_back(muscle_parameters(m));
+      model_.muscle_constants.push_back(mtu_constants(model_.muscle_params.back()));
 
       const int origin = body_ref(m.path.front().body);
       const int insertion = body_ref(m.path.back().body);
@@ -458,6 +461,15 @@ class ModelCompiler {
       std::set<int> crossed;
       for (int b : bodies)
         if (b != top) crossed.insert(model_.body_joint[b]);
+      std::vector<int> path_dofs;
+      for (int j : crossed) {
+        for (int k = 0; k < model_.joint_dofnum[j]; ++k)
+          path_dofs.push_back(model_.joint_dofadr[j] + k);
+      }
+      std::sort(path_dofs.begin(), path_dofs.end());
+      model_.muscle_dofadr.push_back(static_cast<int>(model_.muscle_dof.size()));
+      model_.muscle_dofnum.push_back(static_cast<int>(path_dofs.size()));
+      model_.muscle_dof.insert(model_.muscle_dof.end(), path_dofs.begin(), path_dofs.end());
       model_.muscle_spanadr.push_back(static_cast<int>(model_.span_dof.size()));
       model_.muscle_spannum.push_back(static_cast<int>(m.spans.size()));
       std::set<int> spanned;

@@ -6,6 +6,9 @@ namespace allmin {
 
 Data::Data(const Model& model)
     : body_applied_wrench(model.nbody(), Vec6::Zero()),
+      muscle_lce(VecX::Zero(model.nmuscle())),
+      muscle_gamma(VecX::Zero(model.nmuscle())),
+      muscle_excitation(VecX::Zero(model.nmuscle())),
       body_pose(model.nbody()),
       dof_motion(model.nv, Vec6::Zero()),
       body_velocity(model.nbody(), Vec6::Zero()),
@@ -18,8 +21,20 @@ Data::Data(const Model& model)
       mass_factor(MatX::Zero(model.nv, model.nv)),
       bias(VecX::Zero(model.nv)),
       tau(VecX::Zero(model.nv)),
-      qdd(VecX::Zero(model.nv)) {
+      qdd(VecX::Zero(model.nv)),
+      path_point_world(model.path_points.size(), Vec3::Zero()),
+      path_point_active(model.path_points.size(), 1),
+      muscle_length(VecX::Zero(model.nmuscle())),
+      muscle_moment_arm(MatXRowMajor::Zero(model.nmuscle(), model.nv)),
+      muscle_velocity(VecX::Zero(model.nmuscle())),
+      muscle_activity(VecX::Zero(model.nmuscle())),
+      muscle_mtu(model.nmuscle()),
+      muscle_force(VecX::Zero(model.nmuscle())),
+      muscle_dlce(VecX::Zero(model.nmuscle())),
+      muscle_dgamma(VecX::Zero(model.nmuscle())),
+      muscle_generalized_force(VecX::Zero(model.nv)) {
   root_pose = {model.root_rotation, model.root_position};
+  for (int m = 0; m < model.nmuscle(); ++m) muscle_lce[m] = model.muscle_params[m].l_CEopt;
   for (int b = 0; b < model.nbody(); ++b) {
     const Mat3& I = model.body_inertia[b];
     const bool diagonal = I(0, 1) == 0 && I(0, 2) == 0 && I(1, 2) == 0;

@@ -13,11 +13,13 @@
 
 #include "math/spatial.hpp"
 #include "model/model.hpp"
+#include "muscles/mtu.hpp"
 
 namespace allmin {
 
 using VecX = Eigen::VectorXd;
 using MatX = Eigen::MatrixXd;
+using MatXRowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
 struct Data {
   explicit Data(const Model& model);
@@ -31,6 +33,10 @@ struct Data {
   // Applied wrenches [moment about the world origin; force] on each body, world frame
   // (multibody/applied_loads.hpp); used by inverse and forward dynamics.
   std::vector<Vec6> body_applied_wrench;
+
+  // Muscle state and stimulation (seed eqs. 3-9): CE length l_CE [m], calcium level gamma and
+  // neural stimulation u of each MTU (nmuscle each).
+  VecX muscle_lce, muscle_gamma, muscle_excitation;
 
   // ---- Constants derived from the model once (constructor) --------------------------------
   std::vector<Mat3> body_principal_axes;      // rotational inertia about the COM = A diag(d) A^T
@@ -58,6 +64,22 @@ struct Data {
                                  // in forward_dynamics)
   VecX tau;                      // generalized forces (inverse_dynamics output)
   VecX qdd;                      // accelerations (forward_dynamics output)
+
+  // ---- Muscle paths: muscle_paths(), muscle_velocities() (muscles/muscle_path.hpp) --------
+  std::vector<Vec3> path_point_world;   // every path point (an active ellipse: its rim point)
+  std::vector<char> path_point_active;  // on the path (fixed points always, ellipses if they
+                                        // deflect it)
+  VecX muscle_length;                   // L_MTU [m]
+  MatXRowMajor muscle_moment_arm;       // dL/dq [m/rad], nmuscle x nv; 0 off Model::muscle_dof
+  VecX muscle_velocity;                 // dL/dt [m/s]
+
+  // ---- Muscles: muscle_forces(), activation_rates() (muscles/muscle_forces.hpp) -----------
+  VecX muscle_activity;               // a (eq. 4)
+  std::vector<MtuForces> muscle_mtu;  // every element force, the branch taken
+  VecX muscle_force;                  // F_MTU [N]
+  VecX muscle_dlce;                   // dl_CE/dt [m/s]
+  VecX muscle_dgamma;                 // d gamma/dt [1/s]
+  VecX muscle_generalized_force;      // -(dL/dq)^T F_MTU, nv (muscle_generalized_forces)
 };
 
 }  // namespace allmin

@@ -12,6 +12,8 @@
 #include <string_view>
 #include <vector>
 
+#include "muscles/mtu_constants.hpp"
+
 namespace allmin {
 
 using Vec2 = Eigen::Vector2d;
@@ -96,6 +98,7 @@ struct Model {
   std::vector<EllipticCylinder> body_geometry;
   std::vector<std::optional<Vec3>> body_distal;  // distal point in the body frame, if defined
   std::vector<Vec3> body_color;
+  std::vector<int> body_depth;  // number of joints between the body and the root
 
   // Joints (njoint), in file order.
   std::vector<std::string> joint_names;
@@ -136,6 +139,11 @@ struct Model {
   std::vector<int> span_dof;
   std::vector<int> muscle_pathadr, muscle_pathnum;  // into path_points (origin ... insertion)
   std::vector<PathPoint> path_points;
+  // Every DoF of the joints the path crosses (ascending), into muscle_dof: the only DoFs the
+  // MTU length can depend on. Superset of the spanned DoFs (a universal joint's other axis).
+  std::vector<int> muscle_dofadr, muscle_dofnum;
+  std::vector<int> muscle_dof;
+  std::vector<MtuConstants> muscle_constants;  // derived from muscle_params once
   ActivationParameters activation;
 
   int nbody() const { return static_cast<int>(body_names.size()); }

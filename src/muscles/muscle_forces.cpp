@@ -1,0 +1,28 @@
+#include "muscles/muscle_forces.hpp"
+
+#include "muscles/activation.hpp"
+#include "muscles/mtu.hpp"
+
+namespace allmin {
+
+void muscle_forces(const Model& model, Data& data) {
+  for (int m = 0; m < model.nmuscle(); ++m) {
+    const MtuConstants& c = model.muscle_constants[m];
+    const double l_CE = data.muscle_lce[m];
+    const double a = activity(model.activation, data.muscle_gamma[m], l_CE, c.l_CEopt);
+    const MtuForces f = evaluate_mtu(c, l_CE, data.muscle_length[m], data.muscle_velocity[m], a);
+    data.muscle_activity[m] = a;
+    data.muscle_mtu[m] = f;
+    data.muscle_force[m] = f.F_MTU;
+    data.muscle_dlce[m] = f.dl_CE;
+  }
+}
+
+void activation_rates(const Model& model, Data& data) {
+  for (int m = 0; m < model.nmuscle(); ++m) {
+    data.muscle_dgamma[m] =
+        calcium_rate(model.activation, data.muscle_excitation[m], data.muscle_gamma[m]);
+  }
+}
+
+}  // namespace allmin

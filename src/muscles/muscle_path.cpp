@@ -1,0 +1,177 @@
+#include "muscles/muscle_path.hpp"
+
+#include <algorithm>
+#include <boost/math/tools/roots.hpp>
+#include <cmath>
+#include <numbers>
+
+namespace allmin {
+namespace {
+
+constexpr int kRimSamples = 32;            // coarse scan of the rim before the bracketed refinement
+constexpr int kMaxSweeps = 100;            // Gauss-Seidel sweeps over a path's ellipses
+constexpr double kSweepTolerance = 1e-14;  // m, largest move of a rim point in the last sweep
+
+// Where the path meets one deflection ellipse, given its two neighbours P and N (world).
+// Returns false when the straight segment P-N passes through the ring (ellipse not in the
+// path); else writes the rim point that minimises |P - r| + |r - N|.
+bool deflect(const Transform& frame, const Vec2& half_axes, const Vec3& P_world,
+             const Vec3& N_world, Vec3& rim_world) {
+  const Vec3 P = frame.R.transpose() * (P_world - frame.p);
+  const Vec3 N = frame.R.transpose() * (N_world - frame.p);
+  const double a = half_axes.x(), b = half_axes.y();
+  if ((P.z() <= 0 && N.z() >= 0) || (P.z() >= 0 && N.z() <= 0)) {
+    const double dz = P.z() - N.z();
+    const double t = dz != 0 ? P.z() / dz : 0.5;
+    const Vec3 X = P + t * (N - P);
+    // Inside the closed ring: (x/a)^2 + (y/b)^2 <= 1, multiplied out so a or b = 0 is allowed.
+    if (X.x() * X.x() * b * b + X.y() * X.y() * a * a <= a * a * b * b) return false;
+  }
+  const auto rim = [&](double th) { return Vec3(a * std::cos(th), b * std::sin(th), 0); };
+  const auto length = [&](double th) {
+    const Vec3 r = rim(th);
+    return (r - P).norm() + (N - r).norm();
+  };
+  // d/dtheta of the summed length: (u_P + u_N) . r'(theta), u the unit vectors towards r.
+  const auto slope = [&](double th) {
+    const Vec3 r = rim(th);
+    const Vec3 dr(-a * std::sin(th), b * std::cos(th), 0);
+    const Vec3 uP = r - P, uN = r - N;
+    const double nP = uP.norm(), nN = uN.norm();
+    return (nP > 0 ? uP.dot(dr) / nP : 0.0) + (nN > 0 ? uN.dot(dr) / nN : 0.0);
+  };
+  constexpr double step = 2 * std::numbers::pi / kRimSamples;
+  int best = 0;
+  double best_length = length(0);
+  for (int i = 1; i < kRimSamples; ++i) {
+    const double l = length(i * step);
+    if (l < best_length) best_length = l, best = i;
+  }
+  double theta = best * step;
+  const double lo = theta - step, hi = theta + step;
+  const double slope_lo = slope(lo), slope_hi = slope(hi);
+  if (slope_lo < 0 && slope_hi > 0) {
+    // The minimum is bracketed by a sign change of the slope: TOMS 748 converges to it.
+    std::uintmax_t iterations = 100;
+    const auto root = boost::math::tools::toms748_solve(
+        slope, lo, hi, slope_lo, slope_hi, boost::math::tools::eps_tolerance<double>(52),
+        iterations);
+    theta = 0.5 * (root.first + root.second);
+  }
+  rim_world = frame.apply(rim(theta));
+  return true;
+}
+
+// Positions of the path's ellipse points by Gauss-Seidel sweeps: each ellipse is resolved
+// against its current neighbours on the path until no rim point moves.
+void resolve_deflections(const Model& model, Data& data, int first, int count) {
+  for (int sweep = 0; sweep < kMaxSweeps; ++sweep) {
+    double largest_move = 0;
+    for (int i = first + 1; i < first + count - 1; ++i) {
+      const PathPoint& point = model.path_points[i];
+      if (point.is_fixed()) continue;
+      int prev = i - 1, next = i + 1;
+      while (!data.path_point_active[prev]) --prev;  // the origin is always active
+      while (!data.path_point_active[next]) ++next;  // so is the insertion
+      const Transform& pose = data.body_pose[point.body];
+      const Transform frame{pose.R * point.rotation, pose.apply(point.center)};
+      Vec3 rim;
+      const bool active = deflect(frame, point.half_axes, data.path_point_world[prev],
+                                  data.path_point_world[next], rim);
+      if (active) {
+        const double move = data.path_point_active[i] ? (rim - data.path_point_world[i]).norm()
+                                                      : std::numeric_limits<double>::infinity();
+        largest_move = std::max(largest_move, move);
+        data.path_point_world[i] = rim;
+      } else if (data.path_point_active[i]) {
+        largest_move = std::numeric_limits<double>::infinity();
+        data.path_point_world[i] = frame.p;
+      }
+      data.path_point_active[i] = active;
+    }
+    if (largest_move <= kSweepTolerance) return;
+  }
+}
+
+// Adds the segment from path point i to path point j to the muscle's length and moment arms.
+void add_segment(const Model& model, const Data& data, int i, int j, double& length,
+                 double* moment_arm) {
+  const Vec3& pa = data.path_point_world[i];
+  const Vec3& pb = data.path_point_world[j];
+  const Vec3 d = pb - pa;
+  const double l = d.norm();
+  length += l;
+  int a = model.path_points[i].body, b = model.path_points[j].body;
+  if (a == b || l == 0) return;  // rigid segment, or direction undefined (coincident points)
+  const Vec3 e = d / l;
+  // Walk both ends up to their common ancestor; DoFs above it move the segment rigidly.
+  while (a != b) {
+    const bool from_a = model.body_depth[a] >= model.body_depth[b];
+    int& body = from_a ? a : b;
+    const Vec3& p = from_a ? pa : pb;
+    const double sign = from_a ? -1.0 : 1.0;
+    const int joint = model.body_joint[body];
+    for (int k = model.joint_dofadr[joint];
+         k < model.joint_dofadr[joint] + model.joint_dofnum[joint]; ++k) {
+      const Vec6& s = data.dof_motion[k];
+      moment_arm[k] += sign * e.dot(s.tail<3>() + s.head<3>().cross(p));
+    }
+    body = model.body_parent[body];
+  }
+}
+
+}  // namespace
+
+void muscle_paths(const Model& model, Data& data) {
+  for (int m = 0; m < model.nmuscle(); ++m) {
+    const int first = model.muscle_pathadr[m], count = model.muscle_pathnum[m];
+    bool has_ellipse = false;
+    for (int i = first; i < first + count; ++i) {
+      const PathPoint& point = model.path_points[i];
+      data.path_point_world[i] = data.body_pose[point.body].apply(point.center);
+      data.path_point_active[i] = point.is_fixed();
+      has_ellipse |= !point.is_fixed();
+    }
+    if (has_ellipse) resolve_deflections(model, data, first, count);
+
+    double* moment_arm = data.muscle_moment_arm.row(m).data();
+    for (int k = model.muscle_dofadr[m]; k < model.muscle_dofadr[m] + model.muscle_dofnum[m]; ++k)
+      moment_arm[model.muscle_dof[k]] = 0;
+    double length = 0;
+    int prev = first;
+    for (int i = first + 1; i < first + count; ++i) {
+      if (!data.path_point_active[i]) continue;
+      add_segment(model, data, prev, i, length, moment_arm);
+      prev = i;
+    }
+    data.muscle_length[m] = length;
+  }
+}
+
+void muscle_velocities(const Model& model, Data& data,
+                       const Eigen::Ref<const Eigen::VectorXd>& qd) {
+  for (int m = 0; m < model.nmuscle(); ++m) {
+    const double* moment_arm = data.muscle_moment_arm.row(m).data();
+    double v = 0;
+    for (int k = model.muscle_dofadr[m]; k < model.muscle_dofadr[m] + model.muscle_dofnum[m]; ++k) {
+      const int dof = model.muscle_dof[k];
+      v += moment_arm[dof] * qd[dof];
+    }
+    data.muscle_velocity[m] = v;
+  }
+}
+
+void muscle_generalized_forces(const Model& model, Data& data) {
+  VecX& tau = data.muscle_generalized_force;
+  tau.setZero();
+  for (int m = 0; m < model.nmuscle(); ++m) {
+    const double* moment_arm = data.muscle_moment_arm.row(m).data();
+    const double F = data.muscle_force[m];
+    for (int k = model.muscle_dofadr[m]; k < model.muscle_dofadr[m] + model.muscle_dofnum[m]; ++k) {
+      const int dof = model.muscle_dof[k];
+      tau[dof] -= moment_arm[dof] * F;
+    }
+  }
+}
+
+}  // namespace allmin
