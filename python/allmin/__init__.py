@@ -3,7 +3,11 @@
     >>> import allmin
     >>> model = allmin.Model.load()          # the bundled allmin model
     >>> model.n_dofs, model.dof_names[:2]
-"""
-from ._allmin import Model, ModelError, bundled_model_path, __version__
 
-__all__ = ["Model", "ModelError", "bundled_model_path", "__version__"]
+Muscles: ``model.muscle_lengths(q)``, ``model.moment_arms(q)`` (dL/dq, m/rad; dL/dq > 0 means
+the muscle lengthens as q grows, and its generalized force is -dL/dq F),
+``model.equilibrium_lce(q, a)`` and ``allmin.mtu_eval(model, name, l_ce, l_mtu, dl_mtu, a)``.
+"""
+from ._allmin import Model, ModelError, bundled_model_path, mtu_eval, __version__
+
+__all__ = ["Model", "ModelError", "bundled_model_path", "mtu_eval", "__version__"]

@@ -1,7 +1,11 @@
-// The `allmin` command's subcommands; each returns the process exit status.
+// The `allmin` command's subcommands; each returns the process exit status. Problems in input
+// files throw ModelError (one line naming file, line, column); problems in command-line values
+// throw std::runtime_error with a message that names the option.
 #pragma once
 
 #include <string>
+#include <string_view>
+#include <vector>
 
 namespace allmin::cli {
 
@@ -10,5 +14,26 @@ struct InfoOptions {
   bool json = false;
 };
 int run_info(const InfoOptions& options);
+
+// `allmin mtu`: one Haeufle et al. (2014) MTU evaluated on every row of a CSV file.
+struct MtuOptions {
+  std::string model;   // empty: the bundled model
+  std::string muscle;  // MTU name
+  std::string in;      // CSV with columns l_CE, l_MTU, dl_MTU, a; "-" for standard input
+  std::string out;     // CSV of inputs and outputs; "-" for standard output
+};
+int run_mtu(const MtuOptions& options);
+
+// `allmin muscles`: MTU lengths, velocities and moment arms in one posture.
+struct MusclesOptions {
+  std::string model;  // empty: the bundled model
+  std::string q;      // "dof=deg,..." or nq comma-separated numbers [deg]; empty: neutral
+  std::string qd;     // "dof=deg/s,..." or nv numbers [deg/s]; empty: at rest
+  bool json = false;
+};
+int run_muscles(const MusclesOptions& options);
+
+// " (did you mean 'X'?)" for a near miss of `name` among `names`, else " (valid names: ...)".
+std::string name_hint(std::string_view name, const std::vector<std::string>& names);
 
 }  // namespace allmin::cli

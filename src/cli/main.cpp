@@ -17,9 +17,49 @@ int main(int argc, char** argv) {
   info_cmd->add_option("model", info.model, "Model file (default: the bundled allmin model)");
   info_cmd->add_flag("--json", info.json, "Machine-readable JSON on standard output");
 
+  allmin::cli::MtuOptions mtu;
+  CLI::App* mtu_cmd = app.add_subcommand(
+      "mtu", "Evaluate one muscle-tendon unit (Haeufle et al. 2014) on every row of a CSV file");
+  mtu_cmd->add_option("--model", mtu.model, "Model file (default: the bundled allmin model)");
+  mtu_cmd->add_option("--muscle", mtu.muscle, "Name of the MTU, e.g. EF_r")->required();
+  mtu_cmd
+      ->add_option("--in", mtu.in,
+                   "Input CSV: a header naming the columns l_CE [m], l_MTU [m], dl_MTU [m/s], a "
+                   "(any order), then one state per row; '-' reads standard input")
+      ->required();
+  mtu_cmd
+      ->add_option("--out", mtu.out,
+                   "Output CSV: l_CE,l_MTU,dl_MTU,a,F_MTU,dl_CE,F_SEE,F_PEE,F_isom,F_CE,F_SDE,"
+                   "branch (forces in N, dl_CE in m/s); '-' writes standard output")
+      ->required();
+
+  allmin::cli::MusclesOptions muscles;
+  CLI::App* muscles_cmd = app.add_subcommand(
+      "muscles", "MTU lengths, velocities, rest lengths and moment arms in one posture");
+  muscles_cmd->add_option("--model", muscles.model,
+                          "Model file (default: the bundled allmin model)");
+  muscles_cmd->add_option(
+      "--q", muscles.q,
+      "Posture in degrees: \"dof=deg,dof=deg,...\" (DoFs not named are 0) or nq comma-separated "
+      "numbers in model order; default: neutral (a free root stays at its model pose)");
+  muscles_cmd->add_option(
+      "--qd", muscles.qd,
+      "Joint velocities in deg/s: \"dof=deg/s,...\" or nv comma-separated numbers; default: 0");
+  muscles_cmd->add_flag("--json", muscles.json, "Machine-readable JSON on standard output");
+
+  // After the subcommands, which would otherwise inherit it.
+  app.footer(
+      "Examples:\n"
+      "  allmin info --json\n"
+      "  allmin mtu --muscle EF_r --in states.csv --out forces.csv\n"
+      "  allmin muscles --q \"elbow_r_flex_ext=-90,shoulder_r_flex_ext=-30\" --json\n"
+      "Run 'allmin SUBCOMMAND --help' for the options of each subcommand.");
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (info_cmd->parsed()) return allmin::cli::run_info(info);
+    if (mtu_cmd->parsed()) return allmin::cli::run_mtu(mtu);
+    if (muscles_cmd->parsed()) return allmin::cli::run_muscles(muscles);
   } catch (const allmin::ModelError& e) {
     std::cerr << e.what() << '\n';
     return 1;

@@ -455,6 +455,8 @@ class ModelCompiler {
         model_.path_points.push_back(point);
       }
 
+      compile_fixed_segments(model_.muscle_pathadr.back(), model_.muscle_pathnum.back());
+
       // Joints crossed: those of every chain body except the common ancestor.
       const int top = *std::min_element(bodies.begin(), bodies.end(),
                                         [&](int a, int b) { return depth_of(a) < depth_of(b); });
@@ -484,6 +486,36 @@ class ModelCompiler {
         }
         model_.span_dof.push_back(dof);
       }
+    }
+  }
+
+  // The segments of a path of fixed via points, with the DoFs between their bodies (the same
+  // walk to the common ancestor as muscle_path.cpp does for paths with ellipses).
+  void compile_fixed_segments(int first, int count) {
+    model_.muscle_segadr.push_back(static_cast<int>(model_.segment_start.size()));
+    const auto begin = model_.path_points.begin() + first;
+    if (!std::all_of(begin, begin + count, [](const PathPoint& p) { return p.is_fixed(); })) {
+      model_.muscle_segnum.push_back(0);
+      return;
+    }
+    model_.muscle_segnum.push_back(count - 1);
+    for (int i = first; i + 1 < first + count; ++i) {
+      model_.segment_start.push_back(i);
+      model_.segment_end.push_back(i + 1);
+      model_.segment_dofadr.push_back(static_cast<int>(model_.segment_dof.size()));
+      int a = model_.path_points[i].body, b = model_.path_points[i + 1].body;
+      int n = 0;
+      while (a != b) {
+        const bool from_start = depth_of(a) >= depth_of(b);
+        int& body = from_start ? a : b;
+        const int joint = model_.body_joint[body];
+        for (int k = 0; k < model_.joint_dofnum[joint]; ++k, ++n) {
+          model_.segment_dof.push_back(model_.joint_dofadr[joint] + k);
+          model_.segment_dof_at_end.push_back(!from_start);
+        }
+        body = model_.body_parent[body];
+      }
+      model_.segment_dofnum.push_back(n);
     }
   }
 

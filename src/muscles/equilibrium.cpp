@@ -35,7 +35,9 @@ Equilibrium solve(const MtuConstants& c, double l_MTU, Activity&& activity_at) {
            see_force(c, l_MTU - l);
   };
   // From the longest CE length down: the first interval where r goes from < 0 to >= 0.
-  double hi = longest, r_hi = residual(hi);
+  // At the longest length the tendon is at rest by definition: F_SEE = 0 exactly (computing
+  // l_MTU - (l_MTU - l_SEE0) can land one rounding step above l_SEE0).
+  double hi = longest, r_hi = c.F_max * activity_at(hi) * isometric_force(c, hi) + pee_force(c, hi);
   for (int i = kScanIntervals - 1; i >= 0; --i) {
     const double lo = shortest + (longest - shortest) * i / kScanIntervals;
     const double r_lo = residual(lo);

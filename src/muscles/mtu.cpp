@@ -17,6 +17,7 @@ PowerLaw::PowerLaw(double nu) : nu_(nu) {
 MtuConstants mtu_constants(const MuscleParameters& p) {
   MtuConstants c;
   c.F_max = p.F_max;
+  c.inv_F_max = 1 / p.F_max;
   c.l_CEopt = p.l_CEopt;
   c.inv_width_asc = 1 / (p.dW_asc * p.l_CEopt);
   c.inv_width_des = 1 / (p.dW_des * p.l_CEopt);
@@ -41,22 +42,6 @@ MtuConstants mtu_constants(const MuscleParameters& p) {
   return c;
 }
 
-double isometric_force(const MtuConstants& c, double l_CE) {
-  const double stretch = l_CE - c.l_CEopt;
-  return stretch >= 0 ? std::exp(-c.pow_des(stretch * c.inv_width_des))
-                      : std::exp(-c.pow_asc(-stretch * c.inv_width_asc));
-}
-
-double pee_force(const MtuConstants& c, double l_CE) {
-  return l_CE > c.l_PEE0 ? c.K_PEE * c.pow_PEE(l_CE - c.l_PEE0) : 0.0;
-}
-
-double see_force(const MtuConstants& c, double l_SEE) {
-  if (l_SEE <= c.l_SEE0) return 0.0;
-  if (l_SEE < c.l_SEEnll) return c.K_SEEnl * c.pow_SEE(l_SEE - c.l_SEE0);
-  return c.dF_SEE0 + c.K_SEEl * (l_SEE - c.l_SEEnll);
-}
-
 namespace {
 
 struct Hyperbola {
@@ -72,7 +57,7 @@ struct Hyperbola {
 bool solve_balance(const MtuConstants& c, const Hyperbola& h, double aF, double F_PEE, double F_SEE,
                    double dl_MTU, bool larger_root, double& x) {
   const double lB = c.l_CEopt * h.B_rel;
-  const double P = F_PEE / c.F_max;
+  const double P = F_PEE * c.inv_F_max;
   const double R = c.R_SE;
   const double D0 = lB * c.d_SEmax * (R + (1 - R) * (aF + P));
   const double C2 = c.d_SEmax * (R - (h.A_rel - P) * (1 - R));
@@ -103,8 +88,8 @@ MtuForces evaluate_mtu(const MtuConstants& c, double l_CE, double l_MTU, double 
   const double aF = a * out.F_isom;
   const bool descending = l_CE >= c.l_CEopt;
   // Concentric Hill parameters (L_A = 1 on the ascending branch, F_isom on the descending).
-  const double A_act = c.A_rel0 * (1 + 3 * a) / 4;
-  Hyperbola h{descending ? out.F_isom * A_act : A_act, c.B_rel0 * (3 + 4 * a) / 7};
+  const double A_act = c.A_rel0 * (0.25 + 0.75 * a);
+  Hyperbola h{descending ? out.F_isom * A_act : A_act, c.B_rel0 * (3 + 4 * a) * (1.0 / 7)};
 
   double x = 0;
   if (!solve_balance(c, h, aF, out.F_PEE, out.F_SEE, dl_MTU, false, x)) {
@@ -127,7 +112,8 @@ MtuForces evaluate_mtu(const MtuConstants& c, double l_CE, double l_MTU, double 
   // lB -> 0 (a F_isom -> 0 in the eccentric branch).
   const double lB = c.l_CEopt * h.B_rel;
   out.F_CE = x == 0 ? c.F_max * aF : c.F_max * ((aF + h.A_rel) * lB / (lB - x) - h.A_rel);
-  out.F_SDE = c.d_SEmax * ((1 - c.R_SE) * (out.F_CE + out.F_PEE) / c.F_max + c.R_SE) * (dl_MTU - x);
+  out.F_SDE =
+      c.d_SEmax * ((1 - c.R_SE) * (out.F_CE + out.F_PEE) * c.inv_F_max + c.R_SE) * (dl_MTU - x);
   out.F_MTU = out.F_SEE + out.F_SDE;
   return out;
 }

@@ -6,6 +6,8 @@
 // balances the forces), plus every element force for inspection and plotting.
 #pragma once
 
+#include <cmath>
+
 #include "model/model.hpp"
 #include "muscles/mtu_constants.hpp"
 
@@ -25,10 +27,25 @@ struct MtuForces {
   MtuBranch branch = MtuBranch::concentric;
 };
 
-// The element laws, also used by the static equilibrium search.
-double isometric_force(const MtuConstants& c, double l_CE);  // F_isom, dimensionless
-double pee_force(const MtuConstants& c, double l_CE);        // N
-double see_force(const MtuConstants& c, double l_SEE);       // N
+// The element laws (inline: the MTU evaluation and the equilibrium search call them per step).
+// F_isom, dimensionless.
+inline double isometric_force(const MtuConstants& c, double l_CE) {
+  const double stretch = l_CE - c.l_CEopt;
+  return stretch >= 0 ? std::exp(-c.pow_des(stretch * c.inv_width_des))
+                      : std::exp(-c.pow_asc(-stretch * c.inv_width_asc));
+}
+
+// F_PEE [N].
+inline double pee_force(const MtuConstants& c, double l_CE) {
+  return l_CE > c.l_PEE0 ? c.K_PEE * c.pow_PEE(l_CE - c.l_PEE0) : 0.0;
+}
+
+// F_SEE [N] at tendon length l_SEE.
+inline double see_force(const MtuConstants& c, double l_SEE) {
+  if (l_SEE <= c.l_SEE0) return 0.0;
+  if (l_SEE < c.l_SEEnll) return c.K_SEEnl * c.pow_SEE(l_SEE - c.l_SEE0);
+  return c.dF_SEE0 + c.K_SEEl * (l_SEE - c.l_SEEnll);
+}
 
 // The full MTU: solves the force balance F_CE + F_PEE = F_SEE + F_SDE for dl_CE in closed form.
 MtuForces evaluate_mtu(const MtuConstants& c, double l_CE, double l_MTU, double dl_MTU, double a);

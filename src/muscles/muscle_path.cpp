@@ -120,11 +120,48 @@ void add_segment(const Model& model, const Data& data, int i, int j, double& len
   }
 }
 
+// A path of fixed via points, on the segments and DoF lists of compile_model. The rate of a
+// DoF (world column [w; v_O]) moving point p along e is e . (v_O + w x p) = e . v_O + w . (p x e).
+void fixed_path(const Model& model, Data& data, int m, double* moment_arm) {
+  double length = 0;
+  const int first = model.muscle_segadr[m];
+  for (int s = first; s < first + model.muscle_segnum[m]; ++s) {
+    const Vec3& pa = data.path_point_world[model.segment_start[s]];
+    const Vec3& pb = data.path_point_world[model.segment_end[s]];
+    const Vec3 d = pb - pa;
+    const double l = d.norm();
+    length += l;
+    const int dof_first = model.segment_dofadr[s], dof_count = model.segment_dofnum[s];
+    if (dof_count == 0 || l == 0) continue;  // rigid segment, or direction undefined
+    const Vec3 e = d / l;
+    const Vec3 lever_start = pa.cross(e), lever_end = pb.cross(e);
+    for (int k = dof_first; k < dof_first + dof_count; ++k) {
+      const Vec6& col = data.dof_motion[model.segment_dof[k]];
+      const bool at_end = model.segment_dof_at_end[k];
+      const double rate =
+          e.dot(col.tail<3>()) + col.head<3>().dot(at_end ? lever_end : lever_start);
+      moment_arm[model.segment_dof[k]] += at_end ? rate : -rate;
+    }
+  }
+  data.muscle_length[m] = length;
+}
+
 }  // namespace
 
 void muscle_paths(const Model& model, Data& data) {
   for (int m = 0; m < model.nmuscle(); ++m) {
     const int first = model.muscle_pathadr[m], count = model.muscle_pathnum[m];
+    double* moment_arm = data.muscle_moment_arm.row(m).data();
+    for (int k = model.muscle_dofadr[m]; k < model.muscle_dofadr[m] + model.muscle_dofnum[m]; ++k)
+      moment_arm[model.muscle_dof[k]] = 0;
+    if (model.muscle_segnum[m] > 0) {
+      for (int i = first; i < first + count; ++i) {
+        const PathPoint& point = model.path_points[i];
+        data.path_point_world[i] = data.body_pose[point.body].apply(point.center);
+      }
+      fixed_path(model, data, m, moment_arm);
+      continue;
+    }
     bool has_ellipse = false;
     for (int i = first; i < first + count; ++i) {
       const PathPoint& point = model.path_points[i];
@@ -134,9 +171,6 @@ void muscle_paths(const Model& model, Data& data) {
     }
     if (has_ellipse) resolve_deflections(model, data, first, count);
 
-    double* moment_arm = data.muscle_moment_arm.row(m).data();
-    for (int k = model.muscle_dofadr[m]; k < model.muscle_dofadr[m] + model.muscle_dofnum[m]; ++k)
-      moment_arm[model.muscle_dof[k]] = 0;
     double length = 0;
     int prev = first;
     for (int i = first + 1; i < first + count; ++i) {

@@ -39,6 +39,21 @@ TEST(Equilibrium, BalancesEveryBundledMuscleAtRest) {
   }
 }
 
+// A passive muscle (a = 0) whose PEE is slack rests with its tendon just taut,
+// l_CE = l_MTU - l_SEE0, even where l_MTU - (l_MTU - l_SEE0) rounds above l_SEE0.
+TEST(Equilibrium, PassiveMuscleWithSlackPeeRestsWithTheTendonJustTaut) {
+  const Model model = load_model(bundled_model_path());
+  for (int m = 0; m < model.nmuscle(); ++m) {
+    const MtuConstants& c = model.muscle_constants[m];
+    for (int k = 0; k < 50; ++k) {
+      const double l_MTU = c.l_SEE0 + (0.5 + 0.0087 * k) * c.l_CEopt;  // l_CE < l_PEE0
+      const Equilibrium e = equilibrium_lce(c, l_MTU, 0.0);
+      ASSERT_EQ(e.status, EquilibriumStatus::ok) << model.muscle_names[m] << " " << k;
+      EXPECT_EQ(e.l_CE, l_MTU - c.l_SEE0);
+    }
+  }
+}
+
 TEST(Equilibrium, WithActivityFromCalcium) {
   const Model model = load_model(bundled_model_path());
   const MtuConstants& c = model.muscle_constants[0];
