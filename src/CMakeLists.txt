@@ -2,6 +2,7 @@
 # and the model file loader, Model and Data), multibody/ (1), joint_limits/ (2),
 # muscles/ (3); math/ holds spatial algebra and small numeric helpers.
 add_library(allmin_lib
+  math/sin_cos.cpp
   model/model.cpp
   model/model_error.cpp
   model/yaml_reader.cpp
@@ -22,6 +23,14 @@ add_library(allmin_lib
 set_target_properties(allmin_lib PROPERTIES OUTPUT_NAME allmin)
 target_include_directories(allmin_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(allmin_lib PUBLIC Eigen3::Eigen PRIVATE yaml-cpp Boost::headers allmin_warnings)
+# glibc's vector math library gives four sin/cos per call in the AVX2 build.
+if(ALLMIN_HAVE_X86_64_V3)
+  find_library(ALLMIN_LIBMVEC mvec)
+  if(ALLMIN_LIBMVEC)
+    target_link_libraries(allmin_lib PRIVATE ${ALLMIN_LIBMVEC})
+    set_source_files_properties(math/sin_cos.cpp PROPERTIES COMPILE_DEFINITIONS ALLMIN_USE_LIBMVEC)
+  endif()
+endif()
 target_compile_definitions(allmin_lib PRIVATE
   ALLMIN_SOURCE_MODEL_DIR="${ALLMIN_SOURCE_MODEL_DIR}"
   ALLMIN_INSTALL_MODEL_DIR="${ALLMIN_INSTALL_MODEL_DIR}")

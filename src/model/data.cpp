@@ -10,6 +10,8 @@ Data::Data(const Model& model)
       muscle_gamma(VecX::Zero(model.nmuscle())),
       muscle_excitation(VecX::Zero(model.nmuscle())),
       body_pose(model.nbody()),
+      joint_sin(model.njoint_coordinates()),
+      joint_cos(model.njoint_coordinates()),
       dof_motion(model.nv, Vec6::Zero()),
       body_velocity(model.nbody(), Vec6::Zero()),
       body_bias_acc(model.nbody(), Vec6::Zero()),

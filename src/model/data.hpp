@@ -44,8 +44,9 @@ struct Data {
   std::vector<char> body_principal_identity;  // A is the identity (no rotation needed)
 
   // ---- Position stage: kinematics_position() ---------------------------------------------
-  std::vector<Transform> body_pose;  // body frame in the world
-  std::vector<Vec6> dof_motion;      // motion subspace column of each DoF (world)
+  std::vector<Transform> body_pose;          // body frame in the world
+  std::vector<double> joint_sin, joint_cos;  // of every joint coordinate (q's joint part)
+  std::vector<Vec6> dof_motion;              // motion subspace column of each DoF (world)
 
   // ---- Velocity stage: kinematics_velocity() ---------------------------------------------
   std::vector<Vec6> body_velocity;  // spatial velocity (world)

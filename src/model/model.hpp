@@ -160,6 +160,8 @@ struct Model {
   int ndof() const { return static_cast<int>(dof_names.size()); }
   // Number of leading DoFs that belong to the root (6 for a free root, else 0).
   int root_nv() const { return root_mode == RootMode::free ? 6 : 0; }
+  // Number of joint coordinates (one angle per joint DoF): the last entries of q.
+  int njoint_coordinates() const { return nv - root_nv(); }
   int nmuscle() const { return static_cast<int>(muscle_names.size()); }
   double total_mass() const;
 

@@ -91,25 +91,17 @@ void crba(const Model& model, Data& data) {
     data.body_composite_inertia[model.joint_parent[*it]] +=
         data.body_composite_inertia[model.joint_child[*it]];
   }
-  const int root = model.root_body;
-  for (const int j : model.joint_order) {
-    const int child = model.joint_child[j];
-    const int first = model.joint_dofadr[j], count = model.joint_dofnum[j];
-    for (int k = first; k < first + count; ++k) {
-      const Vec6 F = data.body_composite_inertia[child] * data.dof_motion[k];
-      for (int l = first; l <= k; ++l) M(k, l) = M(l, k) = data.dof_motion[l].dot(F);
-      for (int b = model.joint_parent[j]; b >= 0; b = model.body_parent[b]) {
-        const int bj = model.body_joint[b];
-        const int bfirst = bj >= 0 ? model.joint_dofadr[bj] : 0;
-        const int bcount = bj >= 0 ? model.joint_dofnum[bj] : model.root_nv();
-        for (int l = bfirst; l < bfirst + bcount; ++l)
-          M(k, l) = M(l, k) = data.dof_motion[l].dot(F);
-      }
+  // Column k: F = Ic s_k once, then M(k, l) = s_l . F for k and every DoF above it (the
+  // dof_parent chain: earlier axes of the same joint, then the ancestors' DoFs).
+  for (const int k : model.dof_order) {
+    const int j = model.dof_joint[k];
+    const int body = j >= 0 ? model.joint_child[j] : model.root_body;
+    const Vec6 F = data.body_composite_inertia[body] * data.dof_motion[k];
+    for (int l = k; l >= 0; l = model.dof_parent[l]) {
+      const double value = data.dof_motion[l].dot(F);
+      M(k, l) = value;
+      M(l, k) = value;
     }
-  }
-  for (int k = 0; k < model.root_nv(); ++k) {
-    const Vec6 F = data.body_composite_inertia[root] * data.dof_motion[k];
-    for (int l = 0; l <= k; ++l) M(k, l) = M(l, k) = data.dof_motion[l].dot(F);
   }
 }
 

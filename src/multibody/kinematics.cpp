@@ -1,5 +1,7 @@
 #include "multibody/kinematics.hpp"
 
+#include "math/sin_cos.hpp"
+
 #include <Eigen/Geometry>
 #include <cassert>
 #include <cmath>
@@ -8,17 +10,8 @@ namespace allmin {
 
 namespace {
 
-// sin and cos of one angle in one libm call (glibc's sincos: about the price of one of them;
-// they are close to half the cost of the position stage).
-inline void sin_cos(double angle, double& s, double& c) {
-  ::sincos(angle, &s, &c);
-}
-
-}  // namespace
-
-Mat3 axis_rotation(const Vec3& axis, double angle) {
-  double s, c;
-  sin_cos(angle, s, c);
+// Rodrigues' formula from the sine and cosine of the angle.
+Mat3 axis_rotation_sc(const Vec3& axis, double s, double c) {
   const double t = 1 - c;
   const double x = axis.x(), y = axis.y(), z = axis.z();
   Mat3 R;
@@ -28,17 +21,21 @@ Mat3 axis_rotation(const Vec3& axis, double angle) {
   return R;
 }
 
+}  // namespace
+
+Mat3 axis_rotation(const Vec3& axis, double angle) {
+  return axis_rotation_sc(axis, std::sin(angle), std::cos(angle));
+}
+
 namespace {
 
-// R <- R * Rot(axis, angle). For a coordinate axis only two columns change (12 flops instead
-// of a matrix product).
-void rotate_in_place(Mat3& R, const Vec3& axis, int axis_code, double angle) {
+// R <- R * Rot(axis, angle), given sin and cos of the angle. For a coordinate axis only two columns
+// change (12 flops instead of a matrix product).
+void rotate_in_place(Mat3& R, const Vec3& axis, int axis_code, double s, double c) {
   if (axis_code == 0) {
-    R = R * axis_rotation(axis, angle);
+    R = R * axis_rotation_sc(axis, s, c);
     return;
   }
-  double s, c;
-  sin_cos(angle, s, c);
   if (axis_code < 0) s = -s;
   // Columns (i, j) rotate in their plane: R Rot_k = [.., c r_i + s r_j, .., -s r_i + c r_j, ..]
   // with (i, j) = (1, 2) for x, (2, 0) for y, (0, 1) for z.
@@ -87,6 +84,11 @@ void kinematics_position(const Model& model, Data& data, const ConstVecRef& q) {
     }
   }
 
+  // sin and cos of every joint angle in one batched call (q's joint part follows the root's).
+  const int joint_q = model.nq - model.njoint_coordinates();
+  sin_cos(q.data() + joint_q, model.njoint_coordinates(), data.joint_sin.data(),
+          data.joint_cos.data());
+
   for (const int j : model.joint_order) {
     const Transform& parent = data.body_pose[model.joint_parent[j]];
     const int dof = model.joint_dofadr[j];
@@ -103,7 +105,8 @@ void kinematics_position(const Model& model, Data& data, const ConstVecRef& q) {
                               : code > 0 ? Vec3(pose.R.col(code - 1))
                                          : Vec3(-pose.R.col(-code - 1));
       data.dof_motion[dof + k] = rotation_motion(axis_world, pose.p);
-      rotate_in_place(pose.R, axis, code, q[qi + k]);
+      rotate_in_place(pose.R, axis, code, data.joint_sin[qi + k - joint_q],
+                      data.joint_cos[qi + k - joint_q]);
     }
   }
 }
