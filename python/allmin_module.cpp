@@ -421,6 +421,7 @@ PYBIND11_MODULE(_allmin, m) {
           [](const Model& s, const Array& q) {
             allmin::Data d(s);
             compute_paths(s, d, q);
+            allmin::muscle_path_points(s, d);
             py::list out;
             for (int i = 0; i < s.nmuscle(); ++i) {
               std::vector<allmin::Vec3> points;

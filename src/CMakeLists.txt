@@ -2,7 +2,7 @@
 # and the model file loader, Model and Data), multibody/ (1), joint_limits/ (2),
 # muscles/ (3); math/ holds spatial algebra and small numeric helpers.
 add_library(allmin_lib
-  math/sin_cos.cpp
+  math/vector_math.cpp
   model/model.cpp
   model/model_error.cpp
   model/yaml_reader.cpp
@@ -28,7 +28,7 @@ if(ALLMIN_HAVE_X86_64_V3)
   find_library(ALLMIN_LIBMVEC mvec)
   if(ALLMIN_LIBMVEC)
     target_link_libraries(allmin_lib PRIVATE ${ALLMIN_LIBMVEC})
-    set_source_files_properties(math/sin_cos.cpp PROPERTIES COMPILE_DEFINITIONS ALLMIN_USE_LIBMVEC)
+    set_source_files_properties(math/vector_math.cpp PROPERTIES COMPILE_DEFINITIONS ALLMIN_USE_LIBMVEC)
   endif()
 endif()
 target_compile_definitions(allmin_lib PRIVATE

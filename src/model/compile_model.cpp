@@ -494,16 +494,22 @@ class ModelCompiler {
   void compile_fixed_segments(int first, int count) {
     model_.muscle_segadr.push_back(static_cast<int>(model_.segment_start.size()));
     const auto begin = model_.path_points.begin() + first;
-    if (!std::all_of(begin, begin + count, [](const PathPoint& p) { return p.is_fixed(); })) {
-      model_.muscle_segnum.push_back(0);
-      return;
-    }
-    model_.muscle_segnum.push_back(count - 1);
-    for (int i = first; i + 1 < first + count; ++i) {
+    const bool fixed =
+        std::all_of(begin, begin + count, [](const PathPoint& p) { return p.is_fixed(); });
+    model_.muscle_fixed_path.push_back(fixed);
+    double rigid_length = 0;
+    int segments = 0;
+    for (int i = first; fixed && i + 1 < first + count; ++i) {
+      const PathPoint &start = model_.path_points[i], &end = model_.path_points[i + 1];
+      if (start.body == end.body) {
+        rigid_length += (end.center - start.center).norm();
+        continue;
+      }
+      ++segments;
       model_.segment_start.push_back(i);
       model_.segment_end.push_back(i + 1);
       model_.segment_dofadr.push_back(static_cast<int>(model_.segment_dof.size()));
-      int a = model_.path_points[i].body, b = model_.path_points[i + 1].body;
+      int a = start.body, b = end.body;
       int n = 0;
       while (a != b) {
         const bool from_start = depth_of(a) >= depth_of(b);
@@ -517,6 +523,8 @@ class ModelCompiler {
       }
       model_.segment_dofnum.push_back(n);
     }
+    model_.muscle_segnum.push_back(segments);
+    model_.muscle_rigid_length.push_back(rigid_length);
   }
 
   int depth_of(int body) const {

@@ -29,6 +29,7 @@ Data::Data(const Model& model)
       muscle_length(VecX::Zero(model.nmuscle())),
       muscle_moment_arm(MatXRowMajor::Zero(model.nmuscle(), model.nv)),
       muscle_velocity(VecX::Zero(model.nmuscle())),
+      muscle_isometric(VecX::Zero(model.nmuscle())),
       muscle_activity(VecX::Zero(model.nmuscle())),
       muscle_mtu(model.nmuscle()),
       muscle_force(VecX::Zero(model.nmuscle())),

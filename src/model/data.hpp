@@ -67,7 +67,8 @@ struct Data {
   VecX qdd;                      // accelerations (forward_dynamics output)
 
   // ---- Muscle paths: muscle_paths(), muscle_velocities() (muscles/muscle_path.hpp) --------
-  std::vector<Vec3> path_point_world;   // every path point (an active ellipse: its rim point)
+  // every path point (an active ellipse: its rim point); complete after muscle_path_points()
+  std::vector<Vec3> path_point_world;
   std::vector<char> path_point_active;  // on the path (fixed points always, ellipses if they
                                         // deflect it)
   VecX muscle_length;                   // L_MTU [m]
@@ -75,6 +76,7 @@ struct Data {
   VecX muscle_velocity;                 // dL/dt [m/s]
 
   // ---- Muscles: muscle_forces(), activation_rates() (muscles/muscle_forces.hpp) -----------
+  VecX muscle_isometric;              // F_isom (scratch of muscle_forces: exponent, then exp)
   VecX muscle_activity;               // a (eq. 4)
   std::vector<MtuForces> muscle_mtu;  // every element force, the branch taken
   VecX muscle_force;                  // F_MTU [N]

@@ -144,10 +144,14 @@ struct Model {
   std::vector<int> muscle_dofadr, muscle_dofnum;
   std::vector<int> muscle_dof;
   std::vector<MtuConstants> muscle_constants;  // derived from muscle_params once
-  // Paths of fixed via points only (all half-axes zero, as in the seed) have fixed segments;
-  // each segment lists the DoFs on the tree path between its two bodies, and whether a DoF
-  // moves the segment's end point (1) or its start point (0). Empty for paths with ellipses,
-  // whose segments depend on which ellipses deflect (see muscles/muscle_path.cpp).
+  // Paths of fixed via points only (all half-axes zero, as in the seed) have fixed segments.
+  // Those between two points on one body have a constant length, summed once into
+  // muscle_rigid_length; the others are listed here, each with the DoFs on the tree path
+  // between its two bodies and whether a DoF moves the segment's end point (1) or its start
+  // point (0). muscle_fixed_path is 0 (and the lists empty) for paths with ellipses, whose
+  // segments depend on which ellipses deflect (see muscles/muscle_path.cpp).
+  std::vector<char> muscle_fixed_path;
+  std::vector<double> muscle_rigid_length;
   std::vector<int> muscle_segadr, muscle_segnum;    // into segment_*
   std::vector<int> segment_start, segment_end;      // path point ids
   std::vector<int> segment_dofadr, segment_dofnum;  // into segment_dof, segment_dof_at_end

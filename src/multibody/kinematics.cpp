@@ -1,6 +1,6 @@
 #include "multibody/kinematics.hpp"
 
-#include "math/sin_cos.hpp"
+#include "math/vector_math.hpp"
 
 #include <Eigen/Geometry>
 #include <cassert>

@@ -81,8 +81,13 @@ bool solve_balance(const MtuConstants& c, const Hyperbola& h, double aF, double 
 }  // namespace
 
 MtuForces evaluate_mtu(const MtuConstants& c, double l_CE, double l_MTU, double dl_MTU, double a) {
+  return evaluate_mtu_given_isometric(c, isometric_force(c, l_CE), l_CE, l_MTU, dl_MTU, a);
+}
+
+MtuForces evaluate_mtu_given_isometric(const MtuConstants& c, double F_isom, double l_CE,
+                                       double l_MTU, double dl_MTU, double a) {
   MtuForces out;
-  out.F_isom = isometric_force(c, l_CE);
+  out.F_isom = F_isom;
   out.F_PEE = pee_force(c, l_CE);
   out.F_SEE = see_force(c, std::abs(l_MTU - l_CE));
   const double aF = a * out.F_isom;

@@ -28,11 +28,16 @@ struct MtuForces {
 };
 
 // The element laws (inline: the MTU evaluation and the equilibrium search call them per step).
+// F_isom = exp(isometric_exponent): the exponent alone lets a stage batch the exp calls.
+inline double isometric_exponent(const MtuConstants& c, double l_CE) {
+  const double stretch = l_CE - c.l_CEopt;
+  return stretch >= 0 ? -c.pow_des(stretch * c.inv_width_des)
+                      : -c.pow_asc(-stretch * c.inv_width_asc);
+}
+
 // F_isom, dimensionless.
 inline double isometric_force(const MtuConstants& c, double l_CE) {
-  const double stretch = l_CE - c.l_CEopt;
-  return stretch >= 0 ? std::exp(-c.pow_des(stretch * c.inv_width_des))
-                      : std::exp(-c.pow_asc(-stretch * c.inv_width_asc));
+  return std::exp(isometric_exponent(c, l_CE));
 }
 
 // F_PEE [N].
@@ -49,5 +54,9 @@ inline double see_force(const MtuConstants& c, double l_SEE) {
 
 // The full MTU: solves the force balance F_CE + F_PEE = F_SEE + F_SDE for dl_CE in closed form.
 MtuForces evaluate_mtu(const MtuConstants& c, double l_CE, double l_MTU, double dl_MTU, double a);
+
+// The same with F_isom = isometric_force(c, l_CE) already evaluated.
+MtuForces evaluate_mtu_given_isometric(const MtuConstants& c, double F_isom, double l_CE,
+                                       double l_MTU, double dl_MTU, double a);
 
 }  // namespace allmin

@@ -120,19 +120,22 @@ void add_segment(const Model& model, const Data& data, int i, int j, double& len
   }
 }
 
-// A path of fixed via points, on the segments and DoF lists of compile_model. The rate of a
-// DoF (world column [w; v_O]) moving point p along e is e . (v_O + w x p) = e . v_O + w . (p x e).
+// A path of fixed via points, on the segments and DoF lists of compile_model: only the end
+// points of segments that cross joints are placed in the world. The rate of a DoF (world
+// column [w; v_O]) moving point p along e is e . (v_O + w x p) = e . v_O + w . (p x e).
 void fixed_path(const Model& model, Data& data, int m, double* moment_arm) {
-  double length = 0;
+  double length = model.muscle_rigid_length[m];
   const int first = model.muscle_segadr[m];
   for (int s = first; s < first + model.muscle_segnum[m]; ++s) {
-    const Vec3& pa = data.path_point_world[model.segment_start[s]];
-    const Vec3& pb = data.path_point_world[model.segment_end[s]];
+    const PathPoint& start = model.path_points[model.segment_start[s]];
+    const PathPoint& end = model.path_points[model.segment_end[s]];
+    const Vec3 pa = data.body_pose[start.body].apply(start.center);
+    const Vec3 pb = data.body_pose[end.body].apply(end.center);
     const Vec3 d = pb - pa;
     const double l = d.norm();
     length += l;
     const int dof_first = model.segment_dofadr[s], dof_count = model.segment_dofnum[s];
-    if (dof_count == 0 || l == 0) continue;  // rigid segment, or direction undefined
+    if (dof_count == 0 || l == 0) continue;  // across a fixed joint, or direction undefined
     const Vec3 e = d / l;
     const Vec3 lever_start = pa.cross(e), lever_end = pb.cross(e);
     for (int k = dof_first; k < dof_first + dof_count; ++k) {
@@ -154,11 +157,7 @@ void muscle_paths(const Model& model, Data& data) {
     double* moment_arm = data.muscle_moment_arm.row(m).data();
     for (int k = model.muscle_dofadr[m]; k < model.muscle_dofadr[m] + model.muscle_dofnum[m]; ++k)
       moment_arm[model.muscle_dof[k]] = 0;
-    if (model.muscle_segnum[m] > 0) {
-      for (int i = first; i < first + count; ++i) {
-        const PathPoint& point = model.path_points[i];
-        data.path_point_world[i] = data.body_pose[point.body].apply(point.center);
-      }
+    if (model.muscle_fixed_path[m]) {
       fixed_path(model, data, m, moment_arm);
       continue;
     }
@@ -179,6 +178,17 @@ void muscle_paths(const Model& model, Data& data) {
       prev = i;
     }
     data.muscle_length[m] = length;
+  }
+}
+
+void muscle_path_points(const Model& model, Data& data) {
+  for (int m = 0; m < model.nmuscle(); ++m) {
+    if (!model.muscle_fixed_path[m]) continue;  // muscle_paths placed them
+    for (int i = model.muscle_pathadr[m]; i < model.muscle_pathadr[m] + model.muscle_pathnum[m];
+         ++i) {
+      const PathPoint& point = model.path_points[i];
+      data.path_point_world[i] = data.body_pose[point.body].apply(point.center);
+    }
   }
 }
 

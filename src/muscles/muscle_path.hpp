@@ -21,9 +21,14 @@
 
 namespace allmin {
 
-// World path points, MTU lengths L and moment arms dL/dq of every muscle (after
-// kinematics_position).
+// MTU lengths L and moment arms dL/dq of every muscle (after kinematics_position). Paths with
+// deflection ellipses also get their world path points here (they decide the path); paths of
+// fixed via points only place the points they need, see muscle_path_points.
 void muscle_paths(const Model& model, Data& data);
+
+// World positions of every path point, for drawing and output (after muscle_paths): kept out
+// of the right-hand side, which needs only the points next to joints.
+void muscle_path_points(const Model& model, Data& data);
 
 // MTU velocities dL/dt = (dL/dq) qd (after muscle_paths). Exact for every root mode: the root's
 // own motion moves the whole body rigidly.

@@ -7,6 +7,7 @@ add_executable(muscle_tests
   activation_test.cpp
   equilibrium_test.cpp
   muscle_path_test.cpp
+  vector_math_test.cpp
 )
 target_link_libraries(muscle_tests PRIVATE allmin_lib GTest::gtest_main allmin_warnings)
 target_include_directories(muscle_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)

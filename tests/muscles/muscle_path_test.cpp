@@ -284,3 +284,31 @@ TEST(DeflectionEllipse, DeflectsThroughTheShortestRimPoint) {
 
 }  // namespace
 }  // namespace allmin
+
+namespace allmin {
+namespace {
+
+// muscle_paths places only the points it needs for fixed paths; muscle_path_points completes
+// them: the segments through all points then add up to L.
+TEST(MusclePath, PathPointsReproduceTheLength) {
+  const Model model = load_model(bundled_model_path());
+  Data data(model);
+  std::mt19937 rng(23);
+  for (int i = 0; i < 5; ++i) {
+    kinematics_position(model, data, random_posture(model, rng));
+    muscle_paths(model, data);
+    muscle_path_points(model, data);
+    for (int m = 0; m < model.nmuscle(); ++m) {
+      double length = 0;
+      const int first = model.muscle_pathadr[m];
+      for (int k = first + 1; k < first + model.muscle_pathnum[m]; ++k)
+        length += (data.path_point_world[k] - data.path_point_world[k - 1]).norm();
+      EXPECT_NEAR(length, data.muscle_length[m], 1e-14) << model.muscle_names[m];
+      const PathPoint& origin = model.path_points[first];
+      EXPECT_EQ(data.path_point_world[first], data.body_pose[origin.body].apply(origin.center));
+    }
+  }
+}
+
+}  // namespace
+}  // namespace allmin
