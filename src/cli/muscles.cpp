@@ -18,32 +18,12 @@
 
 #include "cli/commands.hpp"
 #include "model/data.hpp"
+#include "model/edit_distance.hpp"
 #include "model/load_model.hpp"
 #include "multibody/kinematics.hpp"
 #include "muscles/muscle_path.hpp"
 
 namespace allmin::cli {
-
-namespace {
-
-size_t edit_distance_nocase(std::string_view a, std::string_view b) {
-  std::vector<size_t> row(b.size() + 1);
-  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (size_t i = 1; i <= a.size(); ++i) {
-    size_t diagonal = row[0];
-    row[0] = i;
-    for (size_t j = 1; j <= b.size(); ++j) {
-      const size_t above = row[j];
-      const bool same = std::tolower(static_cast<unsigned char>(a[i - 1])) ==
-                        std::tolower(static_cast<unsigned char>(b[j - 1]));
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (same ? 0 : 1)});
-      diagonal = above;
-    }
-  }
-  return row[b.size()];
-}
-
-}  // namespace
 
 std::string name_hint(std::string_view name, const std::vector<std::string>& names) {
   auto lower = [](std::string_view text) {

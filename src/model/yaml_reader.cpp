@@ -1,4 +1,5 @@
 #include "model/yaml_reader.hpp"
+#include "model/edit_distance.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,23 +9,6 @@
 
 namespace allmin::yaml {
 namespace {
-
-size_t edit_distance(std::string_view a, std::string_view b) {
-  std::vector<size_t> row(b.size() + 1);
-  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (size_t i = 1; i <= a.size(); ++i) {
-    size_t diagonal = row[0];
-    row[0] = i;
-    for (size_t j = 1; j <= b.size(); ++j) {
-      const size_t up = row[j];
-      const bool same = std::tolower(static_cast<unsigned char>(a[i - 1])) ==
-                        std::tolower(static_cast<unsigned char>(b[j - 1]));
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (same ? 0 : 1)});
-      diagonal = up;
-    }
-  }
-  return row[b.size()];
-}
 
 std::string describe(const YAML::Node& node) {
   switch (node.Type()) {
@@ -172,7 +156,7 @@ MapReader::MapReader(const Reader& reader, const YAML::Node& node, std::string f
     std::string best;
     size_t best_distance = 3;  // a typo is at most two edits away
     for (const auto& k : allowed) {
-      const size_t d = edit_distance(e.key, k);
+      const size_t d = edit_distance_nocase(e.key, k);
       if (d < best_distance && !has(k)) {
         best_distance = d;
         best = k;
