@@ -23,7 +23,8 @@ add_library(allmin_lib
 set_target_properties(allmin_lib PROPERTIES OUTPUT_NAME allmin)
 target_include_directories(allmin_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(allmin_lib PUBLIC Eigen3::Eigen PRIVATE yaml-cpp Boost::headers allmin_warnings)
-# glibc's vector math library gives four sin/cos per call in the AVX2 build.
+# glibc's vector math library (libmvec): four sin, cos or exp per call in the AVX2 build
+# (math/vector_math.cpp); without it the scalar libm calls are used.
 if(ALLMIN_HAVE_X86_64_V3)
   find_library(ALLMIN_LIBMVEC mvec)
   if(ALLMIN_LIBMVEC)
