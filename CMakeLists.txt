@@ -53,6 +53,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(SUNDIALS 6 REQUIRED CONFIG)  # CVODE, ARKODE (Debian libsundials-dev 6.4)
 find_package(Boost 1.74 REQUIRED)  # header-only Boost.Math root finders (TOMS 748)
 
 # Where the bundled model files live: the source tree for builds, share/allmin when installed.

@@ -1,6 +1,7 @@
 # The allmin library. Folders follow the seed's sections: model/ (section 4, model parameters,
 # and the model file loader, Model and Data), multibody/ (1), joint_limits/ (2),
-# muscles/ (3); math/ holds spatial algebra and small numeric helpers.
+# muscles/ (3), simulation/ (eqs. 1-9 together: state, right-hand side,
+# integrators); math/ holds spatial algebra and small numeric helpers.
 add_library(allmin_lib
   math/vector_math.cpp
   model/model.cpp
@@ -19,10 +20,14 @@ add_library(allmin_lib
   muscles/muscle_path.cpp
   muscles/muscle_forces.cpp
   muscles/equilibrium.cpp
+  simulation/rhs.cpp
+  simulation/integrator.cpp
 )
 set_target_properties(allmin_lib PROPERTIES OUTPUT_NAME allmin)
 target_include_directories(allmin_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(allmin_lib PUBLIC Eigen3::Eigen PRIVATE yaml-cpp Boost::headers allmin_warnings)
+target_link_libraries(allmin_lib PUBLIC Eigen3::Eigen PRIVATE yaml-cpp Boost::headers allmin_warnings
+  SUNDIALS::cvode_shared SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared
+  SUNDIALS::sunlinsoldense_shared SUNDIALS::sunmatrixdense_shared)
 # glibc's vector math library (libmvec): four sin, cos or exp per call in the AVX2 build
 # (math/vector_math.cpp); without it the scalar libm calls are used.
 if(ALLMIN_HAVE_X86_64_V3)

@@ -23,6 +23,8 @@ Data::Data(const Model& model)
       mass_factor(MatX::Zero(model.nv, model.nv)),
       bias(VecX::Zero(model.nv)),
       tau(VecX::Zero(model.nv)),
+      joint_limit_force(VecX::Zero(model.nv)),
+      generalized_force(VecX::Zero(model.nv)),
       qdd(VecX::Zero(model.nv)),
       path_point_world(model.path_points.size(), Vec3::Zero()),
       path_point_active(model.path_points.size(), 1),

@@ -64,6 +64,8 @@ struct Data {
   VecX bias;                     // C(q, qd): gravity, Coriolis, centrifugal (minus applied loads
                                  // in forward_dynamics)
   VecX tau;                      // generalized forces (inverse_dynamics output)
+  VecX joint_limit_force;        // -f_lmt of seed eq. 2 (evaluate_rhs)
+  VecX generalized_force;        // muscles + joint limits, the F of eq. 1 (evaluate_rhs)
   VecX qdd;                      // accelerations (forward_dynamics output)
 
   // ---- Muscle paths: muscle_paths(), muscle_velocities() (muscles/muscle_path.hpp) --------

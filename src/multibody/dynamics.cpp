@@ -167,8 +167,15 @@ const VecX& forward_dynamics(const Model& model, Data& data, const ConstVecRef& 
   assert(tau.size() == model.nv);
   kinematics_position(model, data, q);
   kinematics_velocity(model, data, qd);
+  return forward_dynamics_after_kinematics(model, data, tau);
+}
+
+const VecX& forward_dynamics_after_kinematics(const Model& model, Data& data,
+                                              const ConstVecRef& tau) {
+  assert(tau.size() == model.nv);
   world_inertias(model, data);
-  rnea(model, data, qd, false, true, data.bias);
+  // rnea with has_qdd = false ignores its qdd argument (tau only fills the slot).
+  rnea(model, data, tau, false, true, data.bias);
   crba(model, data);
   factorize_mass_matrix(model, data);
   data.qdd = tau - data.bias;

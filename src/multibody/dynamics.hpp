@@ -28,6 +28,11 @@ const MatX& mass_matrix(const Model& model, Data& data, const ConstVecRef& q);
 const VecX& forward_dynamics(const Model& model, Data& data, const ConstVecRef& q,
                              const ConstVecRef& qd, const ConstVecRef& tau);
 
+// The same on kinematics already computed for (q, qd) by kinematics_position and
+// kinematics_velocity (a right-hand side that also needs them for the muscle paths).
+const VecX& forward_dynamics_after_kinematics(const Model& model, Data& data,
+                                              const ConstVecRef& tau);
+
 // Factorizes data.mass_matrix into data.mass_factor (after mass_matrix), then solves
 // M x = b in place using it.
 void factorize_mass_matrix(const Model& model, Data& data);

@@ -1,0 +1,199 @@
+#include "simulation/integrator.hpp"
+
+#include <arkode/arkode_erkstep.h>
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <exception>
+#include <sstream>
+
+namespace allmin {
+
+std::string_view to_string(IntegratorKind kind) {
+  switch (kind) {
+    case IntegratorKind::cvode_bdf:
+      return "cvode_bdf";
+    case IntegratorKind::arkode_erk:
+      return "arkode_erk";
+    case IntegratorKind::fixed_step:
+      return "fixed_step";
+  }
+  return "?";
+}
+
+struct Integrator::Impl {
+  int size;
+  RhsFunction rhs;
+  IntegratorSettings settings;
+  std::function<std::string(int)> state_name;
+  SUNContext context = nullptr;
+  N_Vector y = nullptr;
+  SUNMatrix matrix = nullptr;
+  SUNLinearSolver solver = nullptr;
+  void* memory = nullptr;
+  double t = 0;
+  // Why the right-hand side failed, reported after the solver returns.
+  std::string rhs_failure;
+  double rhs_failure_time = 0;
+
+  bool cvode() const { return settings.kind == IntegratorKind::cvode_bdf; }
+
+  // The SUNDIALS callback: calls rhs, turns exceptions and non-finite derivatives into an
+  // unrecoverable failure (-1) with a message naming time and state.
+  static int callback(double t, N_Vector y, N_Vector ydot, void* user) {
+    Impl& self = *static_cast<Impl*>(user);
+    const double* in = N_VGetArrayPointer(y);
+    double* out = N_VGetArrayPointer(ydot);
+    try {
+      self.rhs(t, in, out);
+    } catch (const std::exception& e) {
+      self.fail(t, e.what());
+      return -1;
+    }
+    for (int i = 0; i < self.size; ++i) {
+      if (!std::isfinite(out[i])) {
+        std::ostringstream message;
+        message << "the derivative of state " << self.name(i) << " is " << out[i];
+        if (!std::isfinite(in[i])) message << " (the state itself is " << in[i] << ")";
+        self.fail(t, message.str());
+        return -1;
+      }
+    }
+    return 0;
+  }
+
+  std::string name(int i) const {
+    std::ostringstream out;  // (string operator+ chains trip GCC 12's false -Wrestrict)
+    if (state_name) {
+      out << "'" << state_name(i) << "'";
+    } else {
+      out << "#" << i;
+    }
+    return out.str();
+  }
+
+  void fail(double time, const std::string& message) {
+    if (!rhs_failure.empty()) return;
+    std::ostringstream out;
+    out << "at t = " << time << " s: " << message;
+    rhs_failure = out.str();
+    rhs_failure_time = time;
+  }
+
+  void check(int flag, const char* call) const {
+    if (flag < 0) {
+      std::ostringstream message;
+      message << "SUNDIALS " << call << " failed (" << flag << ")";
+      throw IntegrationError(t, message.str());
+    }
+  }
+
+  void destroy() {
+    if (memory) cvode() ? CVodeFree(&memory) : ERKStepFree(&memory);
+    if (solver) SUNLinSolFree(solver);
+    if (matrix) SUNMatDestroy(matrix);
+    if (y) N_VDestroy(y);
+    memory = nullptr, solver = nullptr, matrix = nullptr, y = nullptr;
+  }
+};
+
+Integrator::Integrator(int size, RhsFunction rhs, const IntegratorSettings& settings,
+                       std::function<std::string(int)> state_name)
+    : impl_(std::make_unique<Impl>()) {
+  impl_->size = size;
+  impl_->rhs = std::move(rhs);
+  impl_->settings = settings;
+  impl_->state_name = std::move(state_name);
+  if (SUNContext_Create(nullptr, &impl_->context) != 0) {
+    throw IntegrationError(0, "SUNDIALS context could not be created");
+  }
+}
+
+Integrator::~Integrator() {
+  impl_->destroy();
+  if (impl_->context) SUNContext_Free(&impl_->context);
+}
+
+void Integrator::reset(double t0, const Eigen::Ref<const Eigen::VectorXd>& y0) {
+  Impl& s = *impl_;
+  s.destroy();
+  s.t = t0;
+  s.rhs_failure.clear();
+  s.y = N_VNew_Serial(s.size, s.context);
+  Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(s.y), s.size) = y0;
+  const IntegratorSettings& o = s.settings;
+  if (s.cvode()) {
+    s.memory = CVodeCreate(CV_BDF, s.context);
+    s.check(CVodeInit(s.memory, &Impl::callback, t0, s.y), "CVodeInit");
+    s.check(CVodeSetUserData(s.memory, &s), "CVodeSetUserData");
+    s.check(CVodeSStolerances(s.memory, o.rtol, o.atol), "CVodeSStolerances");
+    s.matrix = SUNDenseMatrix(s.size, s.size, s.context);
+    s.solver = SUNLinSol_Dense(s.y, s.matrix, s.context);
+    s.check(CVodeSetLinearSolver(s.memory, s.solver, s.matrix), "CVodeSetLinearSolver");
+    s.check(CVodeSetMaxNumSteps(s.memory, o.max_steps), "CVodeSetMaxNumSteps");
+    if (o.max_step > 0) s.check(CVodeSetMaxStep(s.memory, o.max_step), "CVodeSetMaxStep");
+  } else {
+    s.memory = ERKStepCreate(&Impl::callback, t0, s.y, s.context);
+    if (!s.memory) throw IntegrationError(t0, "SUNDIALS ERKStepCreate failed");
+    s.check(ERKStepSetUserData(s.memory, &s), "ERKStepSetUserData");
+    s.check(ERKStepSetMaxNumSteps(s.memory, o.max_steps), "ERKStepSetMaxNumSteps");
+    if (o.kind == IntegratorKind::arkode_erk) {
+      s.check(ERKStepSetTableNum(s.memory, ARKODE_DORMAND_PRINCE_7_4_5), "ERKStepSetTableNum");
+      s.check(ERKStepSStolerances(s.memory, o.rtol, o.atol), "ERKStepSStolerances");
+      if (o.max_step > 0) s.check(ERKStepSetMaxStep(s.memory, o.max_step), "ERKStepSetMaxStep");
+    } else {
+      s.check(ERKStepSetTableNum(s.memory, ARKODE_ZONNEVELD_5_3_4), "ERKStepSetTableNum");
+      s.check(ERKStepSetFixedStep(s.memory, o.fixed_step), "ERKStepSetFixedStep");
+    }
+  }
+}
+
+void Integrator::advance_to(double t_out, Eigen::Ref<Eigen::VectorXd> y_out) {
+  Impl& s = *impl_;
+  if (!s.memory) throw IntegrationError(s.t, "advance_to before reset");
+  double t_reached = s.t;
+  const int flag = s.cvode() ? CVode(s.memory, t_out, s.y, &t_reached, CV_NORMAL)
+                             : ERKStepEvolve(s.memory, t_out, s.y, &t_reached, ARK_NORMAL);
+  if (flag < 0) {
+    if (!s.rhs_failure.empty()) throw IntegrationError(s.rhs_failure_time, s.rhs_failure);
+    char* name = s.cvode() ? CVodeGetReturnFlagName(flag) : ERKStepGetReturnFlagName(flag);
+    std::ostringstream message;
+    message << to_string(s.settings.kind) << " failed at t = " << t_reached << " s: " << name;
+    std::free(name);  // SUNDIALS allocates the name
+    throw IntegrationError(t_reached, message.str());
+  }
+  s.t = t_reached;
+  y_out = Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(s.y), s.size);
+}
+
+double Integrator::time() const {
+  return impl_->t;
+}
+
+IntegratorStats Integrator::stats() const {
+  const Impl& s = *impl_;
+  IntegratorStats out;
+  if (!s.memory) return out;
+  long value = 0;
+  if (s.cvode()) {
+    CVodeGetNumSteps(s.memory, &value), out.steps = value;
+    CVodeGetNumRhsEvals(s.memory, &value), out.rhs_evaluations = value;
+    CVodeGetNumJacEvals(s.memory, &value), out.jacobian_evaluations = value;
+    CVodeGetNumErrTestFails(s.memory, &value), out.error_test_failures = value;
+    // The difference-quotient Jacobian's own evaluations.
+    CVodeGetNumLinRhsEvals(s.memory, &value), out.rhs_evaluations += value;
+  } else {
+    long explicit_evals = 0;
+    ERKStepGetNumSteps(s.memory, &value), out.steps = value;
+    ERKStepGetNumRhsEvals(s.memory, &explicit_evals), out.rhs_evaluations = explicit_evals;
+    ERKStepGetNumErrTestFails(s.memory, &value), out.error_test_failures = value;
+  }
+  return out;
+}
+
+}  // namespace allmin

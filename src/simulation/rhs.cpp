@@ -1,0 +1,76 @@
+#include "simulation/rhs.hpp"
+
+#include <Eigen/Geometry>
+
+#include "joint_limits/joint_limits.hpp"
+#include "multibody/dynamics.hpp"
+#include "muscles/muscle_forces.hpp"
+#include "muscles/muscle_path.hpp"
+
+namespace allmin {
+
+using ConstMap = Eigen::Map<const Eigen::VectorXd>;
+using Map = Eigen::Map<Eigen::VectorXd>;
+
+void evaluate_rhs(const Model& model, Data& data, const RhsOptions& options, const double* y,
+                  double* ydot) {
+  const StateLayout layout(model);
+  const ConstMap q(y + layout.q, model.nq), qd(y + layout.qd, model.nv);
+  const int nm = model.nmuscle();
+
+  // Kinematics.
+  kinematics_position(model, data, q);
+  kinematics_velocity(model, data, qd);
+
+  // Muscle paths and moment arms, then the muscles and their activation.
+  VecX& tau = data.generalized_force;
+  tau.setZero();
+  if (nm > 0) {
+    data.muscle_lce = ConstMap(y + layout.lce, nm);
+    data.muscle_gamma = ConstMap(y + layout.gamma, nm);
+    muscle_paths(model, data);
+    muscle_velocities(model, data, qd);
+    muscle_forces(model, data);
+    activation_rates(model, data);
+    if (options.muscles) {
+      muscle_generalized_forces(model, data);
+      tau += data.muscle_generalized_force;
+    }
+    Map(ydot + layout.lce, nm) = data.muscle_dlce;
+    Map(ydot + layout.gamma, nm) = data.muscle_dgamma;
+  }
+
+  // Joint limits (seed eq. 2).
+  if (options.joint_limits) {
+    joint_limit_forces(model, q, qd, data.joint_limit_force);
+    tau += data.joint_limit_force;
+  }
+
+  // Dynamics (applied loads and gravity inside).
+  Map(ydot + layout.qd, model.nv) = forward_dynamics_after_kinematics(model, data, tau);
+
+  // Position derivatives: joint angles' rates are their velocities; a free root moves its
+  // origin by R v and its quaternion by (1/2) quat (0, w), v and w in the root frame.
+  Map dq(ydot + layout.q, model.nq);
+  const int root_nv = model.root_nv();
+  const int joints = model.njoint_coordinates();
+  dq.tail(joints) = qd.tail(joints);
+  if (root_nv > 0) {
+    const Eigen::Quaterniond quat(q[3], q[4], q[5], q[6]);
+    const Vec3 v = qd.segment<3>(0), w = qd.segment<3>(3);
+    dq.head<3>() = quat.normalized().toRotationMatrix() * v;
+    const Eigen::Quaterniond rate = quat * Eigen::Quaterniond(0, w.x(), w.y(), w.z());
+    dq[3] = 0.5 * rate.w();
+    dq[4] = 0.5 * rate.x();
+    dq[5] = 0.5 * rate.y();
+    dq[6] = 0.5 * rate.z();
+  }
+}
+
+void normalize_root_quaternion(const Model& model, double* y) {
+  if (model.root_nv() == 0) return;
+  Map quat(y + 3, 4);
+  quat.normalize();
+}
+
+}  // namespace allmin

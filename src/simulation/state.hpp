@@ -1,0 +1,38 @@
+// Seed eqs. 6-9: the state of a simulation as one flat vector, as the integrators see it,
+//   y = [ q (nq) | qd (nv) | l_CE (nmuscle) | gamma (nmuscle) ],
+// q in the model's coordinate layout (a free root's position and unit quaternion first).
+#pragma once
+
+#include <string>
+
+#include "model/model.hpp"
+
+namespace allmin {
+
+struct StateLayout {
+  int q = 0, qd = 0, lce = 0, gamma = 0, size = 0;  // offsets into y, and its length
+
+  explicit StateLayout(const Model& model)
+      : q(0),
+        qd(model.nq),
+        lce(model.nq + model.nv),
+        gamma(model.nq + model.nv + model.nmuscle()),
+        size(model.nq + model.nv + 2 * model.nmuscle()) {}
+};
+
+// The result-column name of state i: q/<dof>, qd/<dof>, lce/<muscle>, gamma/<muscle>; a free
+// root's seven position coordinates are q/<root body>.x, .y, .z, .qw, .qx, .qy, .qz.
+inline std::string state_name(const Model& model, int i) {
+  const StateLayout layout(model);
+  const int root_nq = model.nq - model.njoint_coordinates();
+  if (i < layout.qd) {
+    static const char* const kRoot[] = {"x", "y", "z", "qw", "qx", "qy", "qz"};
+    if (i < root_nq) return "q/" + model.body_names[model.root_body] + "." + kRoot[i];
+    return "q/" + model.dof_names[model.root_nv() + i - root_nq];
+  }
+  if (i < layout.lce) return "qd/" + model.dof_names[i - layout.qd];
+  if (i < layout.gamma) return "lce/" + model.muscle_names[i - layout.lce];
+  return "gamma/" + model.muscle_names[i - layout.gamma];
+}
+
+}  // namespace allmin

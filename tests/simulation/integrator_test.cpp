@@ -1,0 +1,224 @@
+// SUNDIALS integrators through allmin's wrapper: accuracy against closed forms, failure
+// reporting, and on the bundled model the static equilibrium and the agreement of the
+// implicit and explicit integrators.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "model/load_model.hpp"
+#include "multibody/kinematics.hpp"
+#include "muscles/equilibrium.hpp"
+#include "muscles/muscle_path.hpp"
+#include "simulation/integrator.hpp"
+#include "simulation/rhs.hpp"
+#include "test_files.hpp"
+
+namespace allmin {
+namespace {
+
+// y' = A y for a lightly damped oscillator and a fast decay, y(t) known in closed form.
+void oscillator(double, const double* y, double* ydot) {
+  ydot[0] = y[1];
+  ydot[1] = -100 * y[0] - 0.2 * y[1];
+  ydot[2] = -50 * y[2];
+}
+
+Eigen::Vector3d oscillator_exact(double t) {
+  // x'' + 0.2 x' + 100 x = 0, x(0) = 1, x'(0) = 0: x = e^{-0.1 t} (cos wd t + 0.1/wd sin wd t)
+  // with wd = sqrt(100 - 0.01).
+  const double wd = std::sqrt(100 - 0.01);
+  const double decay = std::exp(-0.1 * t);
+  const double x = decay * (std::cos(wd * t) + 0.1 / wd * std::sin(wd * t));
+  const double v = -decay * (100 / wd) * std::sin(wd * t);
+  return {x, v, std::exp(-50 * t)};
+}
+
+double oscillator_error(IntegratorSettings settings) {
+  Integrator integrator(3, oscillator, settings);
+  integrator.reset(0, Eigen::Vector3d(1, 0, 1));
+  Eigen::VectorXd y(3);
+  double worst = 0;
+  for (int k = 1; k <= 20; ++k) {  // dense output at 0.1 s, 20 output times
+    integrator.advance_to(0.1 * k, y);
+    worst = std::max(worst, (y - oscillator_exact(0.1 * k)).cwiseAbs().maxCoeff());
+  }
+  return worst;
+}
+
+// y' = -y, y' = -50 y and y' = cos t from y = (1, 1, 0) on [0, 2]: contractive or
+// quadrature-like components, so local errors do not accumulate beyond a small multiple of the
+// requested tolerance (each is damped by e^(-lambda t) or summed over a bounded integrand); 100 x
+// tolerance bounds it, and the error must fall as the tolerance falls.
+void decay(double t, const double* y, double* ydot) {
+  ydot[0] = -y[0];
+  ydot[1] = -50 * y[1];
+  ydot[2] = std::cos(t);
+}
+
+double decay_error(const IntegratorSettings& settings) {
+  Integrator integrator(3, decay, settings);
+  integrator.reset(0, Eigen::Vector3d(1, 1, 0));
+  Eigen::VectorXd y(3);
+  double worst = 0;
+  for (int k = 1; k <= 20; ++k) {  // dense output every 0.1 s
+    const double t = 0.1 * k;
+    integrator.advance_to(t, y);
+    const Eigen::Vector3d exact(std::exp(-t), std::exp(-50 * t), std::sin(t));
+    worst = std::max(worst, (y - exact).cwiseAbs().maxCoeff());
+  }
+  return worst;
+}
+
+TEST(Integrator, ConvergesAsToleranceShrinks) {
+  for (IntegratorKind kind : {IntegratorKind::cvode_bdf, IntegratorKind::arkode_erk}) {
+    double previous = 1;
+    for (double tol : {1e-4, 1e-6, 1e-8}) {
+      IntegratorSettings s;
+      s.kind = kind;
+      s.rtol = tol;
+      s.atol = tol;
+      const double error = decay_error(s);
+      EXPECT_LT(error, 100 * tol) << to_string(kind) << " " << tol;
+      EXPECT_LT(error, previous) << to_string(kind) << " " << tol;
+      previous = error;
+    }
+  }
+}
+
+// The fixed-step method on the lightly damped oscillator: halving the step divides the error by
+// 2^4 (order 4), within half an order.
+TEST(Integrator, FixedStepHasOrderFour) {
+  IntegratorSettings fixed;
+  fixed.kind = IntegratorKind::fixed_step;
+  fixed.fixed_step = 2e-3;
+  const double coarse = oscillator_error(fixed);
+  fixed.fixed_step = 1e-3;
+  const double fine = oscillator_error(fixed);
+  EXPECT_NEAR(std::log2(coarse / fine), 4.0, 0.5);
+}
+
+TEST(Integrator, NonFiniteDerivativeStopsWithTimeAndState) {
+  const auto rhs = [](double t, const double* y, double* ydot) {
+    ydot[0] = 1;
+    ydot[1] = t > 0.5 ? std::log(-1.0) * y[1] : 0.0;
+  };
+  for (IntegratorKind kind : {IntegratorKind::cvode_bdf, IntegratorKind::arkode_erk}) {
+    IntegratorSettings s;
+    s.kind = kind;
+    s.max_step = 0.01;  // so that the first evaluation past t = 0.5 is before 0.52
+    Integrator integrator(2, rhs, s, [](int i) { return i == 1 ? "q/knee" : "other"; });
+    integrator.reset(0, Eigen::Vector2d(0, 1));
+    Eigen::VectorXd y(2);
+    try {
+      integrator.advance_to(1.0, y);
+      FAIL() << "no error";
+    } catch (const IntegrationError& e) {
+      EXPECT_NE(std::string(e.what()).find("'q/knee'"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("nan"), std::string::npos) << e.what();
+      EXPECT_GT(e.time(), 0.5);
+      EXPECT_LT(e.time(), 0.52);
+      EXPECT_NE(std::string(e.what()).find("at t = 0.5"), std::string::npos) << e.what();
+    }
+  }
+}
+
+// The bundled model, gravity off, muscles at rest in static equilibrium (gamma = u constant,
+// l_CE from equilibrium_lce_for_calcium), muscles not acting on the skeleton (their forces
+// are not balanced across joints): every state stays put. Allowed drift 1e-6 (the issue's
+// bound), against a tolerance of 1e-10.
+TEST(Integrator, StaticEquilibriumStaysPut) {
+  const std::string text = test::replace_once(test::read_text(bundled_model_path()),
+                                              "gravity: [0, 0, -9.81]", "gravity: [0, 0, 0]");
+  const Model model = load_model(test::write_temp("no_gravity.yaml", text));
+  const StateLayout layout(model);
+  Data data(model);
+  VecX y0 = VecX::Zero(layout.size);
+  kinematics_position(model, data, y0.head(model.nq));
+  muscle_paths(model, data);
+  const double gamma = 0.2;
+  for (int m = 0; m < model.nmuscle(); ++m) {
+    const Equilibrium e = equilibrium_lce_for_calcium(model.muscle_constants[m], model.activation,
+                                                      data.muscle_length[m], gamma);
+    ASSERT_EQ(e.status, EquilibriumStatus::ok) << model.muscle_names[m];
+    y0[layout.lce + m] = e.l_CE;
+    y0[layout.gamma + m] = gamma;
+    data.muscle_excitation[m] = gamma;
+  }
+  RhsOptions options;
+  options.muscles = false;
+  IntegratorSettings s;
+  s.rtol = s.atol = 1e-10;
+  Integrator integrator(
+      layout.size,
+      [&](double, const double* y, double* ydot) { evaluate_rhs(model, data, options, y, ydot); },
+      s, [&](int i) { return state_name(model, i); });
+  integrator.reset(0, y0);
+  VecX y(layout.size);
+  integrator.advance_to(1.0, y);
+  EXPECT_LE((y - y0).cwiseAbs().maxCoeff(), 1e-6);
+}
+
+// "arm-flexion": EF_r fully stimulated from rest, gravity on, every other muscle at a low
+// stimulation, 0.2 s. CVODE at rtol = atol = 1e-6 / 1e-8 and ARKODE's explicit Dormand-Prince
+// at 1e-8 against CVODE at 1e-11: the error falls with the tolerance, and every run stays within
+// 1e3 x its tolerance of the reference. That bound is loose on purpose (a global error of a
+// stiff nonlinear system has no sharp a-priori bound); the measured errors are printed (about
+// 40x, 11x and 19x the tolerance when this test was written).
+TEST(Integrator, ArmFlexionImplicitAndExplicitAgree) {
+  const Model model = load_model(bundled_model_path());
+  const StateLayout layout(model);
+  Data setup(model);
+  VecX y0 = VecX::Zero(layout.size);
+  kinematics_position(model, setup, y0.head(model.nq));
+  muscle_paths(model, setup);
+  const int EF_r = model.muscle_id("EF_r"), elbow = model.dof_id("elbow_r_flex_ext");
+  for (int m = 0; m < model.nmuscle(); ++m) {
+    y0[layout.gamma + m] = 0.01;
+    y0[layout.lce + m] = equilibrium_lce_for_calcium(model.muscle_constants[m], model.activation,
+                                                     setup.muscle_length[m], 0.01)
+                             .l_CE;
+  }
+  const auto run = [&](IntegratorKind kind, double tol) {
+    Data data(model);
+    for (int m = 0; m < model.nmuscle(); ++m) data.muscle_excitation[m] = m == EF_r ? 1.0 : 0.01;
+    IntegratorSettings s;
+    s.kind = kind;
+    s.rtol = tol;
+    s.atol = tol;
+    Integrator integrator(
+        layout.size,
+        [&](double, const double* y, double* ydot) { evaluate_rhs(model, data, {}, y, ydot); }, s,
+        [&](int i) { return state_name(model, i); });
+    integrator.reset(0, y0);
+    VecX y(layout.size);
+    std::vector<VecX> q;
+    for (int k = 1; k <= 20; ++k) {
+      integrator.advance_to(0.01 * k, y);
+      q.push_back(y.head(model.nq));
+    }
+    return q;
+  };
+  const auto reference = run(IntegratorKind::cvode_bdf, 1e-11);
+  const auto max_error = [&](const std::vector<VecX>& q) {
+    double e = 0;
+    for (size_t k = 0; k < q.size(); ++k)
+      e = std::max(e, (q[k] - reference[k]).cwiseAbs().maxCoeff());
+    return e;
+  };
+  EXPECT_LT(reference.back()[elbow], -0.1);  // the elbow flexed (flexion is negative)
+  const double cvode6 = max_error(run(IntegratorKind::cvode_bdf, 1e-6));
+  const double cvode8 = max_error(run(IntegratorKind::cvode_bdf, 1e-8));
+  const double erk8 = max_error(run(IntegratorKind::arkode_erk, 1e-8));
+  EXPECT_LT(cvode8, cvode6);
+  EXPECT_LT(cvode6, 1e3 * 1e-6);
+  EXPECT_LT(cvode8, 1e3 * 1e-8);
+  EXPECT_LT(erk8, 1e3 * 1e-8);
+  RecordProperty("max_q_error_cvode_1e-6", std::to_string(cvode6));
+  RecordProperty("max_q_error_cvode_1e-8", std::to_string(cvode8));
+  RecordProperty("max_q_error_erk_1e-8", std::to_string(erk8));
+  std::printf("max |q - q_ref| [rad]: cvode 1e-6 %.3g, cvode 1e-8 %.3g, erk 1e-8 %.3g\n", cvode6,
+              cvode8, erk8);
+}
+
+}  // namespace
+}  // namespace allmin
