@@ -1,0 +1,96 @@
+// The whole-model right-hand side and a short integration on the bundled model.
+#include <benchmark/benchmark.h>
+
+#include "bench_states.hpp"
+#include "multibody/kinematics.hpp"
+#include "muscles/equilibrium.hpp"
+#include "muscles/muscle_path.hpp"
+#include "simulation/integrator.hpp"
+#include "simulation/rhs.hpp"
+
+namespace allmin::bench {
+namespace {
+
+// y at the benchmark states, muscles at their static equilibrium for gamma = 0.2.
+std::vector<VecX> rhs_states() {
+  const Model& model = bundled_model();
+  const StateLayout layout(model);
+  Data data(model);
+  std::vector<VecX> out;
+  for (size_t i = 0; i < bundled_states().q.size(); ++i) {
+    VecX y(layout.size);
+    y.head(model.nq) = bundled_states().q[i];
+    y.segment(layout.qd, model.nv) = bundled_states().qd[i];
+    kinematics_position(model, data, bundled_states().q[i]);
+    muscle_paths(model, data);
+    for (int m = 0; m < model.nmuscle(); ++m) {
+      y[layout.lce + m] = equilibrium_lce_for_calcium(model.muscle_constants[m], model.activation,
+                                                      data.muscle_length[m], 0.2)
+                              .l_CE;
+      y[layout.gamma + m] = 0.2;
+    }
+    out.push_back(y);
+  }
+  return out;
+}
+
+void BM_FullRhs(benchmark::State& state) {
+  const Model& model = bundled_model();
+  static const std::vector<VecX> ys = rhs_states();
+  Data data(model);
+  data.muscle_excitation.setConstant(0.3);
+  VecX ydot(StateLayout(model).size);
+  size_t i = 0;
+  for (auto _ : state) {
+    evaluate_rhs(model, data, {}, ys[i].data(), ydot.data());
+    benchmark::DoNotOptimize(ydot.data());
+    i = (i + 1) % ys.size();
+  }
+}
+BENCHMARK(BM_FullRhs);
+
+// 0.2 s of the arm-flexion test (EF_r stimulated from rest) per iteration; the counter is the
+// real-time factor (simulated time / wall time).
+void BM_ArmFlexion(benchmark::State& state) {
+  const Model& model = bundled_model();
+  const StateLayout layout(model);
+  const IntegratorKind kind = static_cast<IntegratorKind>(state.range(0));
+  const double tol = state.range(1) == 6 ? 1e-6 : 1e-4;
+  Data data(model);
+  VecX y0 = VecX::Zero(layout.size);
+  kinematics_position(model, data, y0.head(model.nq));
+  muscle_paths(model, data);
+  for (int m = 0; m < model.nmuscle(); ++m) {
+    y0[layout.gamma + m] = 0.01;
+    y0[layout.lce + m] = equilibrium_lce_for_calcium(model.muscle_constants[m], model.activation,
+                                                     data.muscle_length[m], 0.01)
+                             .l_CE;
+    data.muscle_excitation[m] = 0.01;
+  }
+  data.muscle_excitation[model.muscle_id("EF_r")] = 1.0;
+  IntegratorSettings s;
+  s.kind = kind;
+  s.rtol = s.atol = tol;
+  Integrator integrator(
+      layout.size,
+      [&](double, const double* y, double* ydot) { evaluate_rhs(model, data, {}, y, ydot); }, s);
+  VecX y(layout.size);
+  long rhs = 0;
+  for (auto _ : state) {
+    integrator.reset(0, y0);
+    for (int k = 1; k <= 20; ++k) integrator.advance_to(0.01 * k, y);
+    rhs += integrator.stats().rhs_evaluations;
+  }
+  state.counters["real_time_factor"] = benchmark::Counter(
+      0.2 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["rhs_per_run"] =
+      static_cast<double>(rhs) / static_cast<double>(state.iterations());
+}
+BENCHMARK(BM_ArmFlexion)
+    ->Args({static_cast<int>(IntegratorKind::cvode_bdf), 6})
+    ->Args({static_cast<int>(IntegratorKind::cvode_bdf), 4})
+    ->Args({static_cast<int>(IntegratorKind::arkode_erk), 6})
+    ->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace allmin::bench
