@@ -22,22 +22,31 @@ inline double calcium_rate(const ActivationParameters& p, double u, double gamma
 // which has a pole at l_CE = k l_CEopt (2.9 l_CEopt, far beyond physiological lengths); there
 // and beyond it returns +infinity, so the activity tends to its limit 1 from below.
 
-inline double calcium_sensitivity(const ActivationParameters& p, double l_CE, double l_CEopt) {
-  const double relative = std::max(l_CE, 0.0) / l_CEopt;
+inline double calcium_sensitivity_relative(const ActivationParameters& p, double relative) {
+  relative = std::max(relative, 0.0);
   const double rho = p.gamma_c * p.rho0 * relative;
   if (p.rho_model == RhoModel::rockenfeller_guenther_2018) return rho;
   if (relative >= p.k) return std::numeric_limits<double>::infinity();
   return rho * (p.k - 1) / (p.k - relative);
 }
 
-// Eq. 4: a = (a0 + w) / (1 + w), w = (gamma rho)^nu; gamma and l_CE below 0 count as 0.
-inline double activity(const ActivationParameters& p, double gamma, double l_CE, double l_CEopt) {
-  const double rho = calcium_sensitivity(p, l_CE, l_CEopt);
+inline double calcium_sensitivity(const ActivationParameters& p, double l_CE, double l_CEopt) {
+  return calcium_sensitivity_relative(p, l_CE / l_CEopt);
+}
+
+// Eq. 4 at the relative CE length l_CE / l_CEopt.
+inline double activity_relative(const ActivationParameters& p, double gamma, double relative) {
+  const double rho = calcium_sensitivity_relative(p, relative);
   if (rho == std::numeric_limits<double>::infinity()) return gamma > 0 ? 1.0 : p.a0;
   const double g = std::max(gamma, 0.0) * rho;
   // nu = 3 (and 2) as products: pow is the single most expensive call here otherwise.
   const double w = p.nu == 3 ? g * g * g : p.nu == 2 ? g * g : std::pow(g, p.nu);
   return (p.a0 + w) / (1 + w);
+}
+
+// Eq. 4: a = (a0 + w) / (1 + w), w = (gamma rho)^nu; gamma and l_CE below 0 count as 0.
+inline double activity(const ActivationParameters& p, double gamma, double l_CE, double l_CEopt) {
+  return activity_relative(p, gamma, l_CE / l_CEopt);
 }
 
 // The gamma that gives activity `a` at CE length l_CE (the inverse of eq. 4), for setting an

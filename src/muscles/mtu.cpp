@@ -18,6 +18,7 @@ MtuConstants mtu_constants(const MuscleParameters& p) {
   MtuConstants c;
   c.F_max = p.F_max;
   c.inv_F_max = 1 / p.F_max;
+  c.inv_l_CEopt = 1 / p.l_CEopt;
   c.l_CEopt = p.l_CEopt;
   c.inv_width_asc = 1 / (p.dW_asc * p.l_CEopt);
   c.inv_width_des = 1 / (p.dW_des * p.l_CEopt);
@@ -54,8 +55,9 @@ struct Hyperbola {
 // q = -(C1 + sign(C1) sqrt(disc)) / 2, roots q / C2 and C0 / q: the root that stays finite as
 // C2 -> 0 (the linear solution -C0/C1) is then never computed as a difference of near-equal
 // numbers. Returns false where the discriminant is negative.
-bool solve_balance(const MtuConstants& c, const Hyperbola& h, double aF, double F_PEE, double F_SEE,
-                   double dl_MTU, bool larger_root, double& x) {
+[[gnu::always_inline]] inline bool solve_balance(const MtuConstants& c, const Hyperbola& h,
+                                                 double aF, double F_PEE, double F_SEE,
+                                                 double dl_MTU, bool larger_root, double& x) {
   const double lB = c.l_CEopt * h.B_rel;
   const double P = F_PEE * c.inv_F_max;
   const double R = c.R_SE;

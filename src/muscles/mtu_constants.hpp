@@ -31,7 +31,7 @@ class PowerLaw {
 // Everything of one MTU that depends only on its parameters, derived once (compile_model).
 struct MtuConstants {
   double F_max = 0, l_CEopt = 0;
-  double inv_F_max = 0;  // 1 / F_max: the hot path multiplies instead of dividing
+  double inv_F_max = 0, inv_l_CEopt = 0;  // the hot path multiplies instead of dividing
   // Force-length (isometric CE), per branch: 1 / (dW l_CEopt) and the exponent nu.
   double inv_width_asc = 0, inv_width_des = 0;
   PowerLaw pow_asc, pow_des;

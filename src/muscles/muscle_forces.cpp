@@ -16,7 +16,8 @@ void muscle_forces(const Model& model, Data& data) {
   for (int m = 0; m < model.nmuscle(); ++m) {
     const MtuConstants& c = model.muscle_constants[m];
     const double l_CE = data.muscle_lce[m];
-    const double a = activity(model.activation, data.muscle_gamma[m], l_CE, c.l_CEopt);
+    const double a =
+        activity_relative(model.activation, data.muscle_gamma[m], l_CE * c.inv_l_CEopt);
     const MtuForces f = evaluate_mtu_given_isometric(
         c, data.muscle_isometric[m], l_CE, data.muscle_length[m], data.muscle_velocity[m], a);
     data.muscle_activity[m] = a;
