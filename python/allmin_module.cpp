@@ -16,6 +16,7 @@
 #include "muscles/equilibrium.hpp"
 #include "muscles/mtu.hpp"
 #include "muscles/muscle_path.hpp"
+#include "simulation/simulation.hpp"
 
 namespace py = pybind11;
 using allmin::Model;
@@ -252,6 +253,17 @@ PYBIND11_MODULE(_allmin, m) {
 
   m.def("bundled_model_path", &allmin::bundled_model_path,
         "Path of the bundled allmin model file (models/allmin.yaml).");
+
+  // A failed integration (non-finite state, solver error); its message names time and state.
+  static py::exception<allmin::IntegrationError> integration_error(m, "IntegrationError",
+                                                                   PyExc_RuntimeError);
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const allmin::IntegrationError& e) {
+      integration_error(e.what());  // the message names the time and the state
+    }
+  });
 
   py::class_<Model, std::shared_ptr<Model>> model_class(
       m, "Model", "An immutable allmin model loaded from a model file.");
@@ -608,5 +620,122 @@ PYBIND11_MODULE(_allmin, m) {
         return "<allmin.Model '" + s.name + "': " + std::to_string(s.nbody()) + " bodies, " +
                std::to_string(s.njoint()) + " joints, " + std::to_string(s.ndof()) + " DoFs, " +
                std::to_string(s.nmuscle()) + " muscles>";
+      });
+
+  using allmin::Simulation;
+  py::class_<Simulation>(
+      m, "Simulation",
+      "A running simulation of a model, stepped from Python: state y = [q | qd | "
+      "l_CE | gamma] (state_names), stimulation u per muscle (excitation), "
+      "SUNDIALS integrators (docs/simulation.md).")
+      .def(py::init([](std::shared_ptr<Model> model, const std::string& integrator, double rtol,
+                       double atol, double fixed_step, double max_step, bool muscles,
+                       bool joint_limits) {
+             allmin::IntegratorSettings s;
+             if (integrator == "cvode_bdf") {
+               s.kind = allmin::IntegratorKind::cvode_bdf;
+             } else if (integrator == "arkode_erk") {
+               s.kind = allmin::IntegratorKind::arkode_erk;
+             } else if (integrator == "fixed_step") {
+               s.kind = allmin::IntegratorKind::fixed_step;
+             } else {
+               throw py::value_error(
+                   "integrator must be 'cvode_bdf', 'arkode_erk' or "
+                   "'fixed_step', got '" +
+                   integrator + "'");
+             }
+             for (const auto& [name, value] : {std::pair<const char*, double>{"rtol", rtol},
+                                               {"atol", atol},
+                                               {"fixed_step", fixed_step}}) {
+               if (!(value > 0) || !std::isfinite(value)) {
+                 throw py::value_error(std::string(name) + " must be a positive number");
+               }
+             }
+             if (!(max_step >= 0)) throw py::value_error("max_step must be >= 0 (0: no limit)");
+             s.rtol = rtol;
+             s.atol = atol;
+             s.fixed_step = fixed_step;
+             s.max_step = max_step;
+             allmin::RhsOptions o;
+             o.muscles = muscles;
+             o.joint_limits = joint_limits;
+             return std::make_unique<Simulation>(*model, s, o);
+           }),
+           py::arg("model"), py::arg("integrator") = "cvode_bdf", py::arg("rtol") = 1e-6,
+           py::arg("atol") = 1e-8, py::arg("fixed_step") = 1e-4, py::arg("max_step") = 0.0,
+           py::arg("muscles") = true, py::arg("joint_limits") = true, py::keep_alive<1, 2>())
+      .def(
+          "rest_state",
+          [](const Simulation& sim, std::optional<Array> q, double gamma) {
+            const Model& mod = sim.model();
+            Eigen::VectorXd qv =
+                q ? vector_arg(*q, "q", mod.nq, "nq") : Eigen::VectorXd::Zero(mod.nq);
+            if (!q && mod.root_nv() > 0) qv[3] = 1;  // identity quaternion
+            if (!(gamma >= 0 && gamma <= 1)) throw py::value_error("gamma must be in [0, 1]");
+            std::vector<allmin::EquilibriumStatus> statuses;
+            const Eigen::VectorXd y = sim.rest_state(qv, gamma, &statuses);
+            for (int i = 0; i < mod.nmuscle(); ++i) {
+              if (statuses[i] != allmin::EquilibriumStatus::ok) {
+                throw py::value_error("muscle '" + mod.muscle_names[i] +
+                                      "' has no static equilibrium here: " +
+                                      std::string(allmin::to_string(statuses[i])));
+              }
+            }
+            return to_numpy(y);
+          },
+          py::arg("q") = py::none(), py::arg("gamma") = 0.01,
+          "a state at rest at posture q (default neutral): zero velocities, every muscle at "
+          "calcium level gamma in static equilibrium; ValueError if a muscle has none")
+      .def(
+          "reset",
+          [](Simulation& sim, const Array& y0, double t0) {
+            sim.reset(t0, vector_arg(y0, "y0", sim.layout().size, "state size"));
+          },
+          py::arg("y0"), py::arg("t0") = 0.0, "start (or restart) from state y0 at time t0")
+      .def(
+          "step",
+          [](Simulation& sim, double dt) {
+            if (!(dt > 0)) throw py::value_error("dt must be positive");
+            return to_numpy(sim.step(dt));
+          },
+          py::arg("dt"), "advance by dt seconds; returns the state")
+      .def(
+          "advance_to", [](Simulation& sim, double t) { return to_numpy(sim.advance_to(t)); },
+          py::arg("t"), "advance to time t; returns the state")
+      .def_property_readonly("time", &Simulation::time)
+      .def_property(
+          "state", [](const Simulation& sim) { return to_numpy(sim.state()); },
+          [](Simulation& sim, const Array& y) {
+            sim.reset(sim.time(), vector_arg(y, "state", sim.layout().size, "state size"));
+          },
+          "the state y; setting it restarts the integrator at the current time")
+      .def_property(
+          "excitation", [](Simulation& sim) { return to_numpy(Eigen::VectorXd(sim.excitation())); },
+          [](Simulation& sim, const Array& u) {
+            sim.excitation() = vector_arg(u, "excitation", sim.model().nmuscle(), "n_muscles");
+          },
+          "stimulation u per muscle (held constant between steps, clamped to [0, 1])")
+      .def(
+          "set_excitation",
+          [](Simulation& sim, const std::string& name, double u) {
+            if (!std::isfinite(u)) throw py::value_error("u must be finite");
+            sim.excitation()[muscle_index(sim.model(), name)] = u;
+          },
+          py::arg("name"), py::arg("u"))
+      .def_property_readonly("state_names",
+                             [](const Simulation& sim) {
+                               std::vector<std::string> names;
+                               for (int i = 0; i < sim.layout().size; ++i)
+                                 names.push_back(allmin::state_name(sim.model(), i));
+                               return names;
+                             })
+      .def_property_readonly("stats", [](const Simulation& sim) {
+        const allmin::IntegratorStats st = sim.stats();
+        py::dict d;
+        d["steps"] = st.steps;
+        d["rhs_evaluations"] = st.rhs_evaluations;
+        d["jacobian_evaluations"] = st.jacobian_evaluations;
+        d["error_test_failures"] = st.error_test_failures;
+        return d;
       });
 }

@@ -22,6 +22,7 @@ add_library(allmin_lib
   muscles/equilibrium.cpp
   simulation/rhs.cpp
   simulation/integrator.cpp
+  simulation/simulation.cpp
 )
 set_target_properties(allmin_lib PROPERTIES OUTPUT_NAME allmin)
 target_include_directories(allmin_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

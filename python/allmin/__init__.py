@@ -7,7 +7,12 @@
 Muscles: ``model.muscle_lengths(q)``, ``model.moment_arms(q)`` (dL/dq, m/rad; dL/dq > 0 means
 the muscle lengthens as q grows, and its generalized force is -dL/dq F),
 ``model.equilibrium_lce(q, a)`` and ``allmin.mtu_eval(model, name, l_ce, l_mtu, dl_mtu, a)``.
-"""
-from ._allmin import Model, ModelError, bundled_model_path, mtu_eval, __version__
 
-__all__ = ["Model", "ModelError", "bundled_model_path", "mtu_eval", "__version__"]
+Stepping a simulation: ``sim = allmin.Simulation(model)``, ``sim.reset(sim.rest_state())``,
+``sim.set_excitation("EF_r", 1.0)``, ``y = sim.step(0.01)`` (docs/simulation.md).
+"""
+from ._allmin import (IntegrationError, Model, ModelError, Simulation, bundled_model_path,
+                      mtu_eval, __version__)
+
+__all__ = ["IntegrationError", "Model", "ModelError", "Simulation", "bundled_model_path",
+           "mtu_eval", "__version__"]

@@ -131,6 +131,7 @@ void Integrator::reset(double t0, const Eigen::Ref<const Eigen::VectorXd>& y0) {
     s.memory = CVodeCreate(CV_BDF, s.context);
     s.check(CVodeInit(s.memory, &Impl::callback, t0, s.y), "CVodeInit");
     s.check(CVodeSetUserData(s.memory, &s), "CVodeSetUserData");
+    s.check(CVodeSetErrFile(s.memory, nullptr), "CVodeSetErrFile");  // we report errors
     s.check(CVodeSStolerances(s.memory, o.rtol, o.atol), "CVodeSStolerances");
     s.matrix = SUNDenseMatrix(s.size, s.size, s.context);
     s.solver = SUNLinSol_Dense(s.y, s.matrix, s.context);
@@ -141,6 +142,7 @@ void Integrator::reset(double t0, const Eigen::Ref<const Eigen::VectorXd>& y0) {
     s.memory = ERKStepCreate(&Impl::callback, t0, s.y, s.context);
     if (!s.memory) throw IntegrationError(t0, "SUNDIALS ERKStepCreate failed");
     s.check(ERKStepSetUserData(s.memory, &s), "ERKStepSetUserData");
+    s.check(ERKStepSetErrFile(s.memory, nullptr), "ERKStepSetErrFile");  // we report errors
     s.check(ERKStepSetMaxNumSteps(s.memory, o.max_steps), "ERKStepSetMaxNumSteps");
     if (o.kind == IntegratorKind::arkode_erk) {
       s.check(ERKStepSetTableNum(s.memory, ARKODE_DORMAND_PRINCE_7_4_5), "ERKStepSetTableNum");

@@ -1,0 +1,57 @@
+// A running simulation of one model for users' own loops: the state, the stimulation, the
+// workspace and an integrator, stepped in time (C++ and Python stepping API). Contact,
+// controllers and scenario files build on this (simulation issue).
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "model/data.hpp"
+#include "muscles/equilibrium.hpp"
+#include "simulation/integrator.hpp"
+#include "simulation/rhs.hpp"
+
+namespace allmin {
+
+class Simulation {
+ public:
+  // `model` must outlive the simulation. The stimulation starts at 0 for every muscle.
+  explicit Simulation(const Model& model, const IntegratorSettings& settings = {},
+                      const RhsOptions& options = {});
+
+  // A state at rest: posture q (nq entries), zero velocities, every muscle at calcium level
+  // gamma with its static-equilibrium CE length (equilibrium_lce_for_calcium). `statuses`, if
+  // given, receives each muscle's equilibrium status.
+  Eigen::VectorXd rest_state(const Eigen::Ref<const Eigen::VectorXd>& q, double gamma,
+                             std::vector<EquilibriumStatus>* statuses = nullptr) const;
+
+  // Starts (or restarts) the integration from y0 at t0. Throws std::invalid_argument on a
+  // wrong size or non-finite entry.
+  void reset(double t0, const Eigen::Ref<const Eigen::VectorXd>& y0);
+  // Advances by dt > 0 (or to t > time()) and returns the state there. Throws
+  // IntegrationError (time, state name) on failure; the last good state stays available.
+  const Eigen::VectorXd& step(double dt);
+  const Eigen::VectorXd& advance_to(double t);
+
+  double time() const { return time_; }
+  const Eigen::VectorXd& state() const { return y_; }
+  // The stimulation u of each muscle, held constant between steps (a change is a jump the
+  // error control sees; reset() afterwards for a clean restart).
+  Eigen::VectorXd& excitation() { return data_.muscle_excitation; }
+  const Model& model() const { return model_; }
+  Data& data() { return data_; }
+  IntegratorStats stats() const { return integrator_.stats(); }
+  const StateLayout& layout() const { return layout_; }
+
+ private:
+  const Model& model_;
+  StateLayout layout_;
+  RhsOptions options_;
+  Data data_;
+  Integrator integrator_;
+  Eigen::VectorXd y_, scratch_;
+  double time_ = 0;
+  bool started_ = false;
+};
+
+}  // namespace allmin

@@ -1,0 +1,106 @@
+"""The Python stepping API (allmin.Simulation) on the bundled model."""
+import math
+
+import numpy as np
+import pytest
+
+import allmin
+
+
+@pytest.fixture(scope="module")
+def model():
+    return allmin.Model.load()
+
+
+def test_state_layout_and_rest_state(model):
+    sim = allmin.Simulation(model)
+    names = sim.state_names
+    n = model.nq + model.nv + 2 * model.n_muscles
+    assert len(names) == n
+    assert names[0] == "q/" + model.dof_names[0]
+    assert names[model.nq] == "qd/" + model.dof_names[0]
+    assert names[model.nq + model.nv] == "lce/" + model.muscle_names[0]
+    assert names[-1] == "gamma/" + model.muscle_names[-1]
+    y0 = sim.rest_state(gamma=0.05)
+    assert y0.shape == (n,)
+    # The CE lengths are the static equilibria of model.equilibrium_lce at the activity that
+    # gamma gives (checked through the force balance: dl_CE = 0 at rest).
+    lce = y0[model.nq + model.nv: model.nq + model.nv + model.n_muscles]
+    L = model.muscle_lengths(y0[:model.nq])
+    for i, name in enumerate(model.muscle_names):
+        a = model.activity(0.05 * np.ones(model.n_muscles), lce)[i]
+        out = allmin.mtu_eval(model, name, lce[i], L[i], 0.0, a)
+        assert abs(out["dl_CE"][0]) < 1e-9, name
+
+
+def test_stepping_flexes_the_elbow_and_matches_one_long_advance(model):
+    runs = []
+    for split in (True, False):
+        sim = allmin.Simulation(model, rtol=1e-8, atol=1e-8)
+        sim.reset(sim.rest_state(gamma=0.01))
+        u = np.full(model.n_muscles, 0.01)
+        sim.excitation = u
+        sim.set_excitation("EF_r", 1.0)
+        if split:
+            for _ in range(20):
+                y = sim.step(0.01)
+        else:
+            y = sim.advance_to(0.2)
+        assert math.isclose(sim.time, 0.2, rel_tol=0, abs_tol=1e-12)
+        runs.append(y)
+        assert sim.stats["steps"] > 0 and sim.stats["rhs_evaluations"] > sim.stats["steps"]
+    elbow = model.dof_names.index("elbow_r_flex_ext")
+    assert runs[0][elbow] < -0.1  # EF_r flexes the elbow (flexion is negative)
+    # Dense output at 0.01 s steps vs one advance: the same integration to within its
+    # tolerance (both runs take internal steps chosen by the same error control).
+    assert np.max(np.abs(runs[0][:model.nq] - runs[1][:model.nq])) < 1e-5
+
+
+def test_state_setter_restarts(model):
+    sim = allmin.Simulation(model, integrator="arkode_erk")
+    y0 = sim.rest_state()
+    sim.reset(y0, t0=1.0)
+    assert sim.time == 1.0
+    y = y0.copy()
+    y[model.nq] = 0.5  # a joint velocity
+    sim.state = y
+    np.testing.assert_array_equal(sim.state, y)
+    sim.step(1e-3)
+    assert sim.time == pytest.approx(1.001)
+    # The set velocity moved the coordinate: q0 = 0.5 rad/s x 1 ms, to within the change of
+    # velocity over 1 ms (|dqd| < 0.01 rad/s here, so < 1e-5 rad).
+    assert sim.state[0] == pytest.approx(0.5e-3, abs=1e-5)
+
+
+def test_errors(model):
+    with pytest.raises(ValueError, match="integrator"):
+        allmin.Simulation(model, integrator="euler")
+    with pytest.raises(ValueError, match="rtol"):
+        allmin.Simulation(model, rtol=-1)
+    sim = allmin.Simulation(model)
+    with pytest.raises(ValueError, match="y0"):
+        sim.reset(np.zeros(3))
+    y0 = sim.rest_state()
+    bad = y0.copy()
+    bad[5] = np.nan
+    with pytest.raises(ValueError, match="not finite"):
+        sim.reset(bad)
+    sim.reset(y0)
+    with pytest.raises(ValueError, match="dt"):
+        sim.step(0.0)
+    with pytest.raises(KeyError):
+        sim.set_excitation("nope", 1.0)
+    with pytest.raises(ValueError, match="excitation"):
+        sim.excitation = np.zeros(3)
+
+
+def test_integration_failure_is_reported_with_time_and_state(model):
+    # Joint velocities of 1e200 rad/s overflow the Coriolis terms to inf: the run must stop
+    # with an IntegrationError naming the time and the first non-finite state.
+    sim = allmin.Simulation(model, integrator="fixed_step", fixed_step=0.05)
+    y = sim.rest_state()
+    y[model.nq:model.nq + model.nv] = 1e200
+    sim.reset(y)
+    with pytest.raises(allmin.IntegrationError, match=r"at t = .* state '"):
+        for _ in range(10):
+            sim.step(0.05)
