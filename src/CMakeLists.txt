@@ -20,6 +20,7 @@ add_library(allmin_lib
   muscles/muscle_path.cpp
   muscles/muscle_forces.cpp
   muscles/equilibrium.cpp
+  contact/contact.cpp
   simulation/rhs.cpp
   simulation/integrator.cpp
   simulation/simulation.cpp

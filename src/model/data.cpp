@@ -6,6 +6,7 @@ namespace allmin {
 
 Data::Data(const Model& model)
     : body_applied_wrench(model.nbody(), Vec6::Zero()),
+      body_external_wrench(model.nbody(), Vec6::Zero()),
       muscle_lce(VecX::Zero(model.nmuscle())),
       muscle_gamma(VecX::Zero(model.nmuscle())),
       muscle_excitation(VecX::Zero(model.nmuscle())),

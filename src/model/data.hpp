@@ -33,6 +33,9 @@ struct Data {
   // Applied wrenches [moment about the world origin; force] on each body, world frame
   // (multibody/applied_loads.hpp); used by inverse and forward dynamics.
   std::vector<Vec6> body_applied_wrench;
+  // External loads for the simulation's right-hand side (simulation/rhs.hpp), which starts
+  // body_applied_wrench from them and adds contact forces; same convention.
+  std::vector<Vec6> body_external_wrench;
 
   // Muscle state and stimulation (seed eqs. 3-9): CE length l_CE [m], calcium level gamma and
   // neural stimulation u of each MTU (nmuscle each).

@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 
+#include "contact/contact.hpp"
 #include "joint_limits/joint_limits.hpp"
 #include "multibody/dynamics.hpp"
 #include "muscles/muscle_forces.hpp"
@@ -12,9 +13,13 @@ namespace allmin {
 using ConstMap = Eigen::Map<const Eigen::VectorXd>;
 using Map = Eigen::Map<Eigen::VectorXd>;
 
+StateLayout state_layout(const Model& model, const RhsOptions& options) {
+  return StateLayout(model, options.contacts ? options.contacts->nstate() : 0);
+}
+
 void evaluate_rhs(const Model& model, Data& data, const RhsOptions& options, const double* y,
                   double* ydot) {
-  const StateLayout layout(model);
+  const StateLayout layout = state_layout(model, options);
   const ConstMap q(y + layout.q, model.nq), qd(y + layout.qd, model.nv);
   const int nm = model.nmuscle();
 
@@ -44,6 +49,13 @@ void evaluate_rhs(const Model& model, Data& data, const RhsOptions& options, con
   if (options.joint_limits) {
     joint_limit_forces(model, q, qd, data.joint_limit_force);
     tau += data.joint_limit_force;
+  }
+
+  // External loads, then contact (the anchors' rates come with it).
+  data.body_applied_wrench = data.body_external_wrench;
+  if (options.contacts) {
+    contact_forces(model, *options.contacts, data, *options.contact_data, y + layout.contact,
+                   ydot + layout.contact);
   }
 
   // Dynamics (applied loads and gravity inside).

@@ -1,8 +1,9 @@
 // The right-hand side dy/dt = f(t, y) of the whole model (seed eqs. 1-9), through the named
 // stages: kinematics -> muscle paths & moment arms -> muscles & activation -> joint limits ->
-// dynamics. Inputs besides y: the stimulation u in data.muscle_excitation, applied loads in
-// data.body_applied_wrench (contact, external forces; set by the caller before each call),
-// and for a prescribed root its motion in data.root_*. One evaluation, no allocation.
+// dynamics. Inputs besides y: the stimulation u in data.muscle_excitation, external loads in
+// data.body_external_wrench (set by the caller; contact forces are added to them into
+// data.body_applied_wrench), and for a prescribed root its motion in data.root_*. One
+// evaluation, no allocation.
 #pragma once
 
 #include <Eigen/Core>
@@ -12,12 +13,22 @@
 
 namespace allmin {
 
+struct ContactModel;
+struct ContactData;
+
 struct RhsOptions {
   bool muscles = true;       // muscle forces act (their states evolve either way)
   bool joint_limits = true;  // seed eq. 2
+  // Contact with the environment (contact/contact.hpp): y then ends with 3 anchor states per
+  // pair, and the pair forces are written to *contact_data. Both or neither.
+  const ContactModel* contacts = nullptr;
+  ContactData* contact_data = nullptr;
 };
 
-// Evaluates ydot = f(t, y). y and ydot have StateLayout(model).size entries. Leaves every
+// The state layout for a model with these options (contact anchors at the end).
+StateLayout state_layout(const Model& model, const RhsOptions& options);
+
+// Evaluates ydot = f(t, y). y and ydot have state_layout(model, options).size entries. Leaves every
 // stage's results for state y in `data` (muscle forces, joint-limit forces, accelerations).
 void evaluate_rhs(const Model& model, Data& data, const RhsOptions& options, const double* y,
                   double* ydot);

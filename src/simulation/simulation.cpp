@@ -9,11 +9,23 @@
 
 namespace allmin {
 
+namespace {
+
+RhsOptions with_contacts(RhsOptions options, const ContactModel& contacts, ContactData& data) {
+  options.contacts = contacts.pairs.empty() ? nullptr : &contacts;
+  options.contact_data = contacts.pairs.empty() ? nullptr : &data;
+  return options;
+}
+
+}  // namespace
+
 Simulation::Simulation(const Model& model, const IntegratorSettings& settings,
-                       const RhsOptions& options)
+                       const RhsOptions& options, const ContactModel& contacts)
     : model_(model),
-      layout_(model),
-      options_(options),
+      contacts_(contacts),
+      contact_data_(contacts_),
+      options_(with_contacts(options, contacts_, contact_data_)),
+      layout_(state_layout(model, options_)),
       data_(model),
       integrator_(
           layout_.size,
@@ -43,6 +55,7 @@ Eigen::VectorXd Simulation::rest_state(const Eigen::Ref<const Eigen::VectorXd>& 
     y[layout_.gamma + m] = gamma;
     if (statuses) statuses->push_back(e.status);
   }
+  if (options_.contacts) initial_anchors(model_, contacts_, data, y.data() + layout_.contact);
   return y;
 }
 

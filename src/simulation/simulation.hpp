@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "contact/contact.hpp"
 #include "model/data.hpp"
 #include "muscles/equilibrium.hpp"
 #include "simulation/integrator.hpp"
@@ -16,12 +17,14 @@ namespace allmin {
 class Simulation {
  public:
   // `model` must outlive the simulation. The stimulation starts at 0 for every muscle.
+  // `contacts` (copied) adds contact pairs; options.contacts / contact_data are set from it.
   explicit Simulation(const Model& model, const IntegratorSettings& settings = {},
-                      const RhsOptions& options = {});
+                      const RhsOptions& options = {}, const ContactModel& contacts = {});
 
   // A state at rest: posture q (nq entries), zero velocities, every muscle at calcium level
-  // gamma with its static-equilibrium CE length (equilibrium_lce_for_calcium). `statuses`, if
-  // given, receives each muscle's equilibrium status.
+  // gamma with its static-equilibrium CE length (equilibrium_lce_for_calcium), contact
+  // anchors at the contact points. `statuses`, if given, receives each muscle's equilibrium
+  // status.
   Eigen::VectorXd rest_state(const Eigen::Ref<const Eigen::VectorXd>& q, double gamma,
                              std::vector<EquilibriumStatus>* statuses = nullptr) const;
 
@@ -42,11 +45,14 @@ class Simulation {
   Data& data() { return data_; }
   IntegratorStats stats() const { return integrator_.stats(); }
   const StateLayout& layout() const { return layout_; }
+  const ContactData& contact_data() const { return contact_data_; }
 
  private:
   const Model& model_;
-  StateLayout layout_;
+  ContactModel contacts_;
+  ContactData contact_data_;
   RhsOptions options_;
+  StateLayout layout_;
   Data data_;
   Integrator integrator_;
   Eigen::VectorXd y_, scratch_;

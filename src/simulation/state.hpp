@@ -1,5 +1,5 @@
 // Seed eqs. 6-9: the state of a simulation as one flat vector, as the integrators see it,
-//   y = [ q (nq) | qd (nv) | l_CE (nmuscle) | gamma (nmuscle) ],
+//   y = [ q (nq) | qd (nv) | l_CE (nmuscle) | gamma (nmuscle) | contact anchors (3 per pair) ],
 // q in the model's coordinate layout (a free root's position and unit quaternion first).
 #pragma once
 
@@ -10,20 +10,27 @@
 namespace allmin {
 
 struct StateLayout {
-  int q = 0, qd = 0, lce = 0, gamma = 0, size = 0;  // offsets into y, and its length
+  int q = 0, qd = 0, lce = 0, gamma = 0, contact = 0, size = 0;  // offsets into y, its length
 
-  explicit StateLayout(const Model& model)
+  explicit StateLayout(const Model& model, int contact_states = 0)
       : q(0),
         qd(model.nq),
         lce(model.nq + model.nv),
         gamma(model.nq + model.nv + model.nmuscle()),
-        size(model.nq + model.nv + 2 * model.nmuscle()) {}
+        contact(model.nq + model.nv + 2 * model.nmuscle()),
+        size(model.nq + model.nv + 2 * model.nmuscle() + contact_states) {}
 };
 
-// The result-column name of state i: q/<dof>, qd/<dof>, lce/<muscle>, gamma/<muscle>; a free
-// root's seven position coordinates are q/<root body>.x, .y, .z, .qw, .qx, .qy, .qz.
+// The result-column name of state i: q/<dof>, qd/<dof>, lce/<muscle>, gamma/<muscle>, then
+// anchor/<pair>.x, .y, .z (contact pair index); a free root's seven position coordinates are
+// q/<root body>.x, .y, .z, .qw, .qx, .qy, .qz.
 inline std::string state_name(const Model& model, int i) {
   const StateLayout layout(model);
+  if (i >= layout.contact) {
+    static const char* const kAxis[] = {"x", "y", "z"};
+    return "anchor/" + std::to_string((i - layout.contact) / 3) + "." +
+           kAxis[(i - layout.contact) % 3];
+  }
   const int root_nq = model.nq - model.njoint_coordinates();
   if (i < layout.qd) {
     static const char* const kRoot[] = {"x", "y", "z", "qw", "qx", "qy", "qz"};
