@@ -6,7 +6,9 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <map>
 #include <optional>
+#include <set>
 
 #include "joint_limits/joint_limits.hpp"
 #include "model/load_model.hpp"
@@ -228,6 +230,106 @@ py::dict mtu_eval(const Model& s, const std::string& name, const Array& l_ce, co
 void compute_paths(const Model& s, allmin::Data& d, const Array& q) {
   allmin::kinematics_position(s, d, vector_arg(q, "q", s.nq, "nq"));
   allmin::muscle_paths(s, d);
+}
+
+// Contacts from Python: {"planes": [{"name", "point", "normal"}], "spheres": [{"name",
+// "body", "center", "radius"}], "pairs": [{"sphere", "plane", law fields...}]} with names
+// resolved here; values are checked by validate_contacts.
+allmin::Vec3 vec3_arg(const py::handle& value, const std::string& where) {
+  const auto a = py::cast<Array>(value);
+  if (a.ndim() != 1 || a.shape(0) != 3) throw py::value_error(where + " must have 3 entries");
+  return allmin::Vec3(a.at(0), a.at(1), a.at(2));
+}
+
+allmin::ContactModel contacts_arg(const Model& model, const py::dict& spec) {
+  static const std::set<std::string> top = {"planes", "spheres", "pairs"};
+  static const std::set<std::string> plane_keys = {"name", "point", "normal"};
+  static const std::set<std::string> sphere_keys = {"name", "body", "center", "radius"};
+  static const std::set<std::string> pair_keys = {"sphere",
+                                                  "plane",
+                                                  "stiffness",
+                                                  "exponent",
+                                                  "dissipation",
+                                                  "mu_static",
+                                                  "mu_kinetic",
+                                                  "tangential_stiffness",
+                                                  "tangential_damping"};
+  const auto check_keys = [](const py::dict& d, const std::set<std::string>& allowed,
+                             const std::string& where) {
+    for (const auto& item : d) {
+      const std::string key = py::cast<std::string>(item.first);
+      if (!allowed.count(key)) throw py::value_error(where + ": unknown key '" + key + "'");
+    }
+  };
+  const auto required = [](const py::dict& d, const char* key, const std::string& where) {
+    if (!d.contains(key)) throw py::value_error(where + ": missing '" + key + "'");
+    return d[key];
+  };
+  check_keys(spec, top, "contacts");
+  allmin::ContactModel c;
+  std::map<std::string, int> planes, spheres;
+  const auto list = [&](const char* key) {
+    return spec.contains(key) ? py::cast<py::list>(spec[key]) : py::list();
+  };
+  for (const auto& item : list("planes")) {
+    const std::string where = "contacts.planes[" + std::to_string(c.planes.size()) + "]";
+    const auto d = py::cast<py::dict>(item);
+    check_keys(d, plane_keys, where);
+    allmin::ContactPlane p;
+    p.name = py::cast<std::string>(required(d, "name", where));
+    p.point = vec3_arg(required(d, "point", where), where + ".point");
+    p.normal = vec3_arg(required(d, "normal", where), where + ".normal");
+    if (!planes.emplace(p.name, static_cast<int>(c.planes.size())).second)
+      throw py::value_error(where + ": duplicate plane name '" + p.name + "'");
+    c.planes.push_back(p);
+  }
+  for (const auto& item : list("spheres")) {
+    const std::string where = "contacts.spheres[" + std::to_string(c.spheres.size()) + "]";
+    const auto d = py::cast<py::dict>(item);
+    check_keys(d, sphere_keys, where);
+    allmin::ContactSphere sp;
+    sp.name = py::cast<std::string>(required(d, "name", where));
+    const std::string body = py::cast<std::string>(required(d, "body", where));
+    sp.body = model.body_id(body);
+    if (sp.body < 0) throw py::value_error(where + ".body: no body named '" + body + "'");
+    sp.center = vec3_arg(required(d, "center", where), where + ".center");
+    sp.radius = py::cast<double>(required(d, "radius", where));
+    if (!spheres.emplace(sp.name, static_cast<int>(c.spheres.size())).second)
+      throw py::value_error(where + ": duplicate sphere name '" + sp.name + "'");
+    c.spheres.push_back(sp);
+  }
+  for (const auto& item : list("pairs")) {
+    const std::string where = "contacts.pairs[" + std::to_string(c.pairs.size()) + "]";
+    const auto d = py::cast<py::dict>(item);
+    check_keys(d, pair_keys, where);
+    allmin::ContactPair pair;
+    const std::string sphere = py::cast<std::string>(required(d, "sphere", where));
+    const std::string plane = py::cast<std::string>(required(d, "plane", where));
+    if (!spheres.count(sphere))
+      throw py::value_error(where + ".sphere: no sphere named '" + sphere + "'");
+    if (!planes.count(plane))
+      throw py::value_error(where + ".plane: no plane named '" + plane + "'");
+    pair.sphere = spheres[sphere];
+    pair.plane = planes[plane];
+    allmin::ContactLaw& law = pair.law;
+    const std::pair<const char*, double*> fields[] = {
+        {"stiffness", &law.stiffness},
+        {"exponent", &law.exponent},
+        {"dissipation", &law.dissipation},
+        {"mu_static", &law.mu_static},
+        {"mu_kinetic", &law.mu_kinetic},
+        {"tangential_stiffness", &law.tangential_stiffness},
+        {"tangential_damping", &law.tangential_damping}};
+    for (const auto& [key, target] : fields)
+      if (d.contains(key)) *target = py::cast<double>(d[key]);
+    c.pairs.push_back(pair);
+  }
+  try {
+    allmin::validate_contacts(model, c);
+  } catch (const std::invalid_argument& e) {
+    throw py::value_error(std::string("contacts.") + e.what());
+  }
+  return c;
 }
 
 }  // namespace
@@ -630,7 +732,7 @@ PYBIND11_MODULE(_allmin, m) {
       "SUNDIALS integrators (docs/simulation.md).")
       .def(py::init([](std::shared_ptr<Model> model, const std::string& integrator, double rtol,
                        double atol, double fixed_step, double max_step, bool muscles,
-                       bool joint_limits) {
+                       bool joint_limits, std::optional<py::dict> contacts) {
              allmin::IntegratorSettings s;
              if (integrator == "cvode_bdf") {
                s.kind = allmin::IntegratorKind::cvode_bdf;
@@ -659,11 +761,14 @@ PYBIND11_MODULE(_allmin, m) {
              allmin::RhsOptions o;
              o.muscles = muscles;
              o.joint_limits = joint_limits;
-             return std::make_unique<Simulation>(*model, s, o);
+             const allmin::ContactModel c =
+                 contacts ? contacts_arg(*model, *contacts) : allmin::ContactModel{};
+             return std::make_unique<Simulation>(*model, s, o, c);
            }),
            py::arg("model"), py::arg("integrator") = "cvode_bdf", py::arg("rtol") = 1e-6,
            py::arg("atol") = 1e-8, py::arg("fixed_step") = 1e-4, py::arg("max_step") = 0.0,
-           py::arg("muscles") = true, py::arg("joint_limits") = true, py::keep_alive<1, 2>())
+           py::arg("muscles") = true, py::arg("joint_limits") = true,
+           py::arg("contacts") = py::none(), py::keep_alive<1, 2>())
       .def(
           "rest_state",
           [](const Simulation& sim, std::optional<Array> q, double gamma) {
@@ -729,6 +834,22 @@ PYBIND11_MODULE(_allmin, m) {
                                  names.push_back(allmin::state_name(sim.model(), i));
                                return names;
                              })
+      .def_property_readonly(
+          "contact",
+          [](const Simulation& sim) {
+            const allmin::ContactData& c = sim.contact_data();
+            py::dict d;
+            d["force"] = vec3_rows(c.force);
+            d["normal_force"] = py::array_t<double>(static_cast<py::ssize_t>(c.normal_force.size()),
+                                                    c.normal_force.data());
+            d["penetration"] = py::array_t<double>(static_cast<py::ssize_t>(c.penetration.size()),
+                                                   c.penetration.data());
+            std::vector<bool> sliding(c.sliding.begin(), c.sliding.end());
+            d["sliding"] = sliding;
+            return d;
+          },
+          "per contact pair at the current state: world force on the body (n, 3) [N], normal "
+          "force [N], penetration [m], sliding")
       .def_property_readonly("stats", [](const Simulation& sim) {
         const allmin::IntegratorStats st = sim.stats();
         py::dict d;

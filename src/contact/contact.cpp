@@ -1,6 +1,8 @@
 #include "contact/contact.hpp"
 
 #include <cmath>
+#include <sstream>
+#include <stdexcept>
 
 #include "multibody/applied_loads.hpp"
 #include "multibody/kinematics.hpp"
@@ -12,6 +14,66 @@ ContactData::ContactData(const ContactModel& contacts)
       normal_force(contacts.pairs.size(), 0.0),
       penetration(contacts.pairs.size(), 0.0),
       sliding(contacts.pairs.size(), 0) {}
+
+namespace {
+
+[[noreturn]] void invalid(const std::string& where, double value, const std::string& rule) {
+  std::ostringstream message;
+  message << where << ": " << rule << ", got " << value;
+  throw std::invalid_argument(message.str());
+}
+
+}  // namespace
+
+void validate_contacts(const Model& model, ContactModel& contacts) {
+  const auto entry = [](const char* list, size_t i, const char* field) {
+    return std::string(list) + "[" + std::to_string(i) + "]." + field;
+  };
+  for (size_t i = 0; i < contacts.planes.size(); ++i) {
+    ContactPlane& plane = contacts.planes[i];
+    const double norm = plane.normal.norm();
+    if (!(norm > 0) || !std::isfinite(norm))
+      invalid(entry("planes", i, "normal"), norm, "must be a nonzero finite vector (its length)");
+    if (!plane.point.allFinite())
+      invalid(entry("planes", i, "point"), plane.point.norm(), "must be finite");
+    plane.normal /= norm;
+  }
+  for (size_t i = 0; i < contacts.spheres.size(); ++i) {
+    const ContactSphere& sphere = contacts.spheres[i];
+    if (sphere.body < 0 || sphere.body >= model.nbody())
+      invalid(entry("spheres", i, "body"), sphere.body, "must be a body id of the model");
+    if (!(sphere.radius > 0) || !std::isfinite(sphere.radius))
+      invalid(entry("spheres", i, "radius"), sphere.radius, "must be positive");
+    if (!sphere.center.allFinite())
+      invalid(entry("spheres", i, "center"), sphere.center.norm(), "must be finite");
+  }
+  for (size_t i = 0; i < contacts.pairs.size(); ++i) {
+    const ContactPair& pair = contacts.pairs[i];
+    const ContactLaw& law = pair.law;
+    if (pair.sphere < 0 || pair.sphere >= static_cast<int>(contacts.spheres.size()))
+      invalid(entry("pairs", i, "sphere"), pair.sphere, "must be a sphere index");
+    if (pair.plane < 0 || pair.plane >= static_cast<int>(contacts.planes.size()))
+      invalid(entry("pairs", i, "plane"), pair.plane, "must be a plane index");
+    const std::pair<const char*, double> positive[] = {
+        {"stiffness", law.stiffness},
+        {"exponent", law.exponent},
+        {"tangential_stiffness", law.tangential_stiffness},
+        {"tangential_damping", law.tangential_damping}};
+    for (const auto& [name, value] : positive) {
+      if (!(value > 0) || !std::isfinite(value))
+        invalid(entry("pairs", i, name), value, "must be positive");
+    }
+    const std::pair<const char*, double> non_negative[] = {{"dissipation", law.dissipation},
+                                                           {"mu_static", law.mu_static},
+                                                           {"mu_kinetic", law.mu_kinetic}};
+    for (const auto& [name, value] : non_negative) {
+      if (!(value >= 0) || !std::isfinite(value))
+        invalid(entry("pairs", i, name), value, "must be >= 0");
+    }
+    if (law.mu_kinetic > law.mu_static)
+      invalid(entry("pairs", i, "mu_kinetic"), law.mu_kinetic, "must not exceed mu_static");
+  }
+}
 
 namespace {
 

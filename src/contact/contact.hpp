@@ -57,6 +57,11 @@ struct ContactModel {
   int nstate() const { return 3 * static_cast<int>(pairs.size()); }  // anchors
 };
 
+// Checks a contact model against `model` and normalises the plane normals. Throws
+// std::invalid_argument naming the offending entry and field (e.g. "spheres[2].radius: must
+// be positive, got -0.01").
+void validate_contacts(const Model& model, ContactModel& contacts);
+
 // Per pair, for output (filled by contact_forces).
 struct ContactData {
   std::vector<Vec3> force;           // world force on the body at its contact point [N]

@@ -19,10 +19,15 @@ RhsOptions with_contacts(RhsOptions options, const ContactModel& contacts, Conta
 
 }  // namespace
 
+static ContactModel validated(const Model& model, ContactModel contacts) {
+  validate_contacts(model, contacts);
+  return contacts;
+}
+
 Simulation::Simulation(const Model& model, const IntegratorSettings& settings,
                        const RhsOptions& options, const ContactModel& contacts)
     : model_(model),
-      contacts_(contacts),
+      contacts_(validated(model, contacts)),
       contact_data_(contacts_),
       options_(with_contacts(options, contacts_, contact_data_)),
       layout_(state_layout(model, options_)),
@@ -91,6 +96,9 @@ const Eigen::VectorXd& Simulation::advance_to(double t) {
   integrator_.advance_to(t, scratch_);  // throws; y_ and time_ keep the last good state
   y_ = scratch_;
   time_ = t;
+  // The integrator's last evaluation may lie past t; evaluate once at (t, y) so that data()
+  // and contact_data() describe the returned state.
+  evaluate_rhs(model_, data_, options_, y_.data(), scratch_.data());
   return y_;
 }
 

@@ -31,8 +31,9 @@ class Simulation {
   // Starts (or restarts) the integration from y0 at t0. Throws std::invalid_argument on a
   // wrong size or non-finite entry.
   void reset(double t0, const Eigen::Ref<const Eigen::VectorXd>& y0);
-  // Advances by dt > 0 (or to t > time()) and returns the state there. Throws
-  // IntegrationError (time, state name) on failure; the last good state stays available.
+  // Advances by dt > 0 (or to t > time()) and returns the state there; data() and
+  // contact_data() then hold the stages' results at that state. Throws IntegrationError
+  // (time, state name) on failure; the last good state stays available.
   const Eigen::VectorXd& step(double dt);
   const Eigen::VectorXd& advance_to(double t);
 

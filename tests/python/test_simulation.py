@@ -104,3 +104,52 @@ def test_integration_failure_is_reported_with_time_and_state(model):
     with pytest.raises(allmin.IntegrationError, match=r"at t = .* state '"):
         for _ in range(10):
             sim.step(0.05)
+
+
+def _foot_contacts(model, **law):
+    """Heel spheres under both feet pressed 2 mm into a floor at the soles' height (z = 0;
+    the ankle centre is 0.0692 m above it in the neutral posture, docs/model.md)."""
+    spheres, pairs = [], []
+    for side in ("r", "l"):
+        spheres.append({"name": f"heel_{side}", "body": f"foot_{side}",
+                        "center": [0.0, 0.0, -0.0692 + 0.03 - 0.002], "radius": 0.03})
+        pairs.append(dict({"sphere": f"heel_{side}", "plane": "floor"}, **law))
+    return {"planes": [{"name": "floor", "point": [0, 0, 0], "normal": [0, 0, 2]}],
+            "spheres": spheres, "pairs": pairs}
+
+
+def test_contacts_from_python(model):
+    k, n = 1e5, 1.5
+    sim = allmin.Simulation(model, contacts=_foot_contacts(model, stiffness=k, exponent=n,
+                                                            dissipation=0.0))
+    names = sim.state_names
+    assert names[-6:] == ["anchor/0.x", "anchor/0.y", "anchor/0.z",
+                          "anchor/1.x", "anchor/1.y", "anchor/1.z"]
+    sim.reset(sim.rest_state())
+    sim.step(1e-4)
+    c = sim.contact
+    assert c["force"].shape == (2, 3)
+    for i in range(2):
+        d = c["penetration"][i]
+        # 2 mm at the start; the legs barely move in 0.1 ms. Without dissipation the normal
+        # force is exactly k d^n, and it pushes up (the normal [0, 0, 2] is normalised).
+        assert d == pytest.approx(0.002, abs=1e-4)
+        assert c["normal_force"][i] == pytest.approx(k * d ** n, rel=1e-12)
+        assert c["force"][i][2] == pytest.approx(c["normal_force"][i], rel=1e-12)
+        assert not c["sliding"][i]
+
+
+@pytest.mark.parametrize("change, message", [
+    (lambda c: c["spheres"][0].update(body="nose"), "no body named 'nose'"),
+    (lambda c: c["spheres"][0].update(radius=-1), r"spheres\[0\]\.radius: must be positive"),
+    (lambda c: c["pairs"][0].update(plane="wall"), "no plane named 'wall'"),
+    (lambda c: c["pairs"][0].update(mu_static=0.1, mu_kinetic=0.5), "must not exceed mu_static"),
+    (lambda c: c["planes"][0].update(normal=[0, 0, 0]), r"planes\[0\]\.normal"),
+    (lambda c: c["pairs"][0].update(stifness=1), "unknown key 'stifness'"),
+    (lambda c: c.update(walls=[]), "unknown key 'walls'"),
+])
+def test_contact_errors(model, change, message):
+    c = _foot_contacts(model)
+    change(c)
+    with pytest.raises(ValueError, match=message):
+        allmin.Simulation(model, contacts=c)
