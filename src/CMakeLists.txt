@@ -24,10 +24,12 @@ add_library(allmin_lib
   simulation/rhs.cpp
   simulation/integrator.cpp
   simulation/simulation.cpp
+  scenario/scenario.cpp
+  scenario/run.cpp
 )
 set_target_properties(allmin_lib PROPERTIES OUTPUT_NAME allmin)
 target_include_directories(allmin_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(allmin_lib PUBLIC Eigen3::Eigen PRIVATE yaml-cpp Boost::headers allmin_warnings
+target_link_libraries(allmin_lib PUBLIC Eigen3::Eigen PRIVATE yaml-cpp Boost::headers nlohmann_json::nlohmann_json allmin_warnings
   SUNDIALS::cvode_shared SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared
   SUNDIALS::sunlinsoldense_shared SUNDIALS::sunmatrixdense_shared)
 # glibc's vector math library (libmvec): four sin, cos or exp per call in the AVX2 build
@@ -43,7 +45,7 @@ target_compile_definitions(allmin_lib PRIVATE
   ALLMIN_SOURCE_MODEL_DIR="${ALLMIN_SOURCE_MODEL_DIR}"
   ALLMIN_INSTALL_MODEL_DIR="${ALLMIN_INSTALL_MODEL_DIR}")
 
-add_executable(allmin_cli cli/main.cpp cli/info.cpp cli/mtu.cpp cli/muscles.cpp)
+add_executable(allmin_cli cli/main.cpp cli/info.cpp cli/mtu.cpp cli/muscles.cpp cli/simulate.cpp)
 set_target_properties(allmin_cli PROPERTIES OUTPUT_NAME allmin RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_link_libraries(allmin_cli PRIVATE allmin_lib CLI11::CLI11 nlohmann_json::nlohmann_json allmin_warnings)
 

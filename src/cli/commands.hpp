@@ -33,6 +33,13 @@ struct MusclesOptions {
 };
 int run_muscles(const MusclesOptions& options);
 
+// `allmin simulate`: runs a scenario file and writes its results folder.
+struct SimulateOptions {
+  std::string scenario;
+  std::string out;  // results folder; empty: results/<scenario name>
+};
+int run_simulate(const SimulateOptions& options);
+
 // " (did you mean 'X'?)" for a near miss of `name` among `names`, else " (valid names: ...)".
 std::string name_hint(std::string_view name, const std::vector<std::string>& names);
 

@@ -47,12 +47,21 @@ int main(int argc, char** argv) {
       "Joint velocities in deg/s: \"dof=deg/s,...\" or nv comma-separated numbers; default: 0");
   muscles_cmd->add_flag("--json", muscles.json, "Machine-readable JSON on standard output");
 
+  allmin::cli::SimulateOptions simulate;
+  CLI::App* simulate_cmd = app.add_subcommand(
+      "simulate", "Run a scenario file and write its results folder (results.csv, summary.json)");
+  simulate_cmd->add_option("SCENARIO", simulate.scenario, "Scenario file (allmin-scenario/1)")
+      ->required();
+  simulate_cmd->add_option("-o,--out", simulate.out,
+                           "Results folder (default: results/<scenario file name>)");
+
   // After the subcommands, which would otherwise inherit it.
   app.footer(
       "Examples:\n"
       "  allmin info --json\n"
       "  allmin mtu --muscle EF_r --in states.csv --out forces.csv\n"
       "  allmin muscles --q \"elbow_r_flex_ext=-90,shoulder_r_flex_ext=-30\" --json\n"
+      "  allmin simulate scenarios/arm-flexion.yaml -o results/arm-flexion\n"
       "Run 'allmin SUBCOMMAND --help' for the options of each subcommand.");
 
   CLI11_PARSE(app, argc, argv);
@@ -60,6 +69,7 @@ int main(int argc, char** argv) {
     if (info_cmd->parsed()) return allmin::cli::run_info(info);
     if (mtu_cmd->parsed()) return allmin::cli::run_mtu(mtu);
     if (muscles_cmd->parsed()) return allmin::cli::run_muscles(muscles);
+    if (simulate_cmd->parsed()) return allmin::cli::run_simulate(simulate);
   } catch (const allmin::ModelError& e) {
     std::cerr << e.what() << '\n';
     return 1;

@@ -79,6 +79,7 @@ void Simulation::reset(double t0, const Eigen::Ref<const Eigen::VectorXd>& y0) {
   time_ = t0;
   integrator_.reset(t0, y_);
   started_ = true;
+  evaluate_rhs(model_, data_, options_, y_.data(), scratch_.data());  // stage results at y0
 }
 
 const Eigen::VectorXd& Simulation::step(double dt) {

@@ -28,8 +28,9 @@ class Simulation {
   Eigen::VectorXd rest_state(const Eigen::Ref<const Eigen::VectorXd>& q, double gamma,
                              std::vector<EquilibriumStatus>* statuses = nullptr) const;
 
-  // Starts (or restarts) the integration from y0 at t0. Throws std::invalid_argument on a
-  // wrong size or non-finite entry.
+  // Starts (or restarts) the integration from y0 at t0 (data() and contact_data() then hold
+  // the stages' results at y0). Throws std::invalid_argument on a wrong size or non-finite
+  // entry.
   void reset(double t0, const Eigen::Ref<const Eigen::VectorXd>& y0);
   // Advances by dt > 0 (or to t > time()) and returns the state there; data() and
   // contact_data() then hold the stages' results at that state. Throws IntegrationError

@@ -1,0 +1,40 @@
+// `allmin simulate SCENARIO [-o DIR]`.
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+
+#include "cli/commands.hpp"
+#include "scenario/run.hpp"
+
+namespace allmin::cli {
+
+int run_simulate(const SimulateOptions& options) {
+  const LoadedScenario loaded = load_scenario(options.scenario);
+  const std::string out =
+      options.out.empty()
+          ? (std::filesystem::path("results") / std::filesystem::path(options.scenario).stem())
+                .string()
+          : options.out;
+  // Progress only on a terminal; pipes and files get the summary alone.
+  std::ostream* progress = isatty(fileno(stderr)) ? &std::cerr : nullptr;
+  const RunSummary s = run_scenario(loaded.model, loaded.scenario, out, progress);
+  std::cout << std::setprecision(4) << "scenario " << options.scenario << " (model "
+            << loaded.scenario.model_file << ")\n"
+            << "  simulated " << s.simulated_time << " s in " << s.wall_time
+            << " s wall: " << s.real_time_factor << "x real time; " << s.steps << " steps, "
+            << s.rhs_evaluations << " right-hand sides\n"
+            << "  peak muscle force " << s.peak_muscle_force << " N (" << s.peak_muscle << ")\n"
+            << "  results: " << out << "/results.csv (" << s.rows << " rows), " << out
+            << "/summary.json\n";
+  if (!s.complete) {
+    std::cerr << "allmin: error: " << options.scenario << ": the simulation stopped " << s.error
+              << "; the results up to then are kept and marked incomplete\n";
+    return 2;
+  }
+  return 0;
+}
+
+}  // namespace allmin::cli

@@ -1,0 +1,126 @@
+"""`allmin simulate`: a scenario runs and writes its results folder; bad scenarios give one
+FILE:LINE error and a non-zero exit."""
+import csv
+import json
+import pathlib
+import subprocess
+
+import pytest
+
+import allmin
+
+REPO = pathlib.Path(__file__).parents[2]
+ARM = REPO / "scenarios" / "arm-flexion.yaml"
+
+
+def run(cli, *args):
+    return subprocess.run([cli, *args], capture_output=True, text=True, timeout=300)
+
+
+@pytest.fixture(scope="module")
+def model():
+    return allmin.Model.load()
+
+
+def test_arm_flexion_writes_named_columns_and_summary(cli, tmp_path, model):
+    out = tmp_path / "arm"
+    result = run(cli, "simulate", str(ARM), "-o", str(out))
+    assert result.returncode == 0, result.stderr
+    assert "x real time" in result.stdout
+    with open(out / "results.csv") as f:
+        rows = list(csv.reader(f))
+    header = rows[0]
+    expected = (["time"] + ["q/" + d for d in model.dof_names] + ["qd/" + d for d in model.dof_names]
+                + [p + m for p in ("a/", "gamma/", "lce/", "f/") for m in model.muscle_names]
+                + ["energy/kinetic", "energy/potential"])
+    assert header == expected
+    data = [[float(x) for x in r] for r in rows[1:]]
+    assert len(data) == 51  # 0.5 s at 100 Hz, both ends
+    assert data[0][0] == 0 and data[-1][0] == pytest.approx(0.5)
+    elbow = header.index("q/elbow_r_flex_ext")
+    assert data[0][elbow] == 0
+    assert data[-1][elbow] < -0.1  # EF_r flexed the elbow (flexion is negative)
+    # Stimulated EF_r's activity rises towards 1; a muscle at u = gamma = 0.01 keeps its level.
+    a_ef, g_ee = header.index("a/EF_r"), header.index("gamma/EE_r")
+    assert data[-1][a_ef] > 0.9
+    assert data[-1][g_ee] == pytest.approx(0.01, abs=1e-9)
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["complete"] is True
+    assert summary["rows"] == 51
+    assert summary["simulated_time"] == pytest.approx(0.5)
+    assert summary["real_time_factor"] > 0 and summary["rhs_evaluations"] > summary["steps"] > 0
+    assert summary["peak_muscle_force"]["muscle"] == "EF_r"
+
+
+def test_contact_columns(cli, tmp_path):
+    scenario = tmp_path / "heel.yaml"
+    scenario.write_text(
+        "format: allmin-scenario/1\nduration: 0.02\noutput_rate: 100\n"
+        "contacts:\n"
+        "  planes: [{name: floor, point: [0, 0, 0], normal: [0, 0, 1]}]\n"
+        "  spheres: [{name: heel_r, body: foot_r, center: [0, 0, -0.0412], radius: 0.03}]\n"
+        "  pairs: [{sphere: heel_r, plane: floor}]\n")
+    result = run(cli, "simulate", str(scenario), "-o", str(tmp_path / "out"))
+    assert result.returncode == 0, result.stderr
+    with open(tmp_path / "out" / "results.csv") as f:
+        rows = list(csv.reader(f))
+    header = rows[0]
+    for c in ("fx", "fy", "fz", "fn"):
+        assert f"contact/heel_r-floor/{c}" in header
+    fn = header.index("contact/heel_r-floor/fn")
+    assert float(rows[1][fn]) > 0  # pressed 2 mm into the floor at the start
+
+
+BASE = ("format: allmin-scenario/1\nduration: 0.1\n")
+
+
+@pytest.mark.parametrize("text, line, message", [
+    (BASE + "output_rat: 10\n", 3, "did you mean 'output_rate'"),
+    ("format: allmin-scenario/1\nduration: -1\n", 2, "duration"),
+    (BASE + "initial:\n  posture: {elbow_x: 10}\n", 4, "no joint DoF named 'elbow_x'"),
+    (BASE + "stimulation: {EF_x: 1}\n", 3, "no muscle named 'EF_x'"),
+    (BASE + "stimulation: {EF_r: 1.5}\n", 3, "must be in [0, 1]"),
+    (BASE + "integrator: {kind: euler}\n", 3, "kind"),
+    (BASE + "contacts:\n  spheres: [{name: s, body: nose, center: [0, 0, 0], radius: 0.01}]\n",
+     4, "no body named 'nose'"),
+    (BASE + "contacts:\n  planes: [{name: f, point: [0, 0, 0], normal: [0, 0, 1]}]\n"
+     "  spheres: [{name: s, body: foot_r, center: [0, 0, 0], radius: 0.01}]\n"
+     "  pairs: [{sphere: s, plane: f, mu_static: 0.2, mu_kinetic: 0.5}]\n", 6, "mu_kinetic"),
+    ("format: allmin-scenario/2\nduration: 1\n", 1, "allmin-scenario/1"),
+])
+def test_bad_scenarios(cli, tmp_path, text, line, message):
+    scenario = tmp_path / "bad.yaml"
+    scenario.write_text(text)
+    result = run(cli, "simulate", str(scenario), "-o", str(tmp_path / "out"))
+    assert result.returncode == 1, result.stderr
+    lines = result.stderr.strip().splitlines()
+    assert len(lines) == 1, result.stderr
+    assert lines[0].startswith(f"{scenario}:{line}:"), lines[0]
+    assert message in lines[0], lines[0]
+    assert not (tmp_path / "out").exists()
+
+
+def test_missing_scenario_file(cli, tmp_path):
+    result = run(cli, "simulate", str(tmp_path / "nope.yaml"))
+    assert result.returncode == 1
+    assert "nope.yaml" in result.stderr
+
+
+def test_failure_keeps_results_marked_incomplete(cli, tmp_path):
+    # A fixed step of 10 ms is far beyond the stiff tendons' stability limit: the state blows
+    # up to NaN within a few steps.
+    scenario = tmp_path / "blow.yaml"
+    scenario.write_text("format: allmin-scenario/1\nduration: 0.5\n"
+                        "integrator: {kind: fixed_step, step: 0.01}\n"
+                        "stimulation: {default: 0.01, EF_r: 1.0}\n")
+    out = tmp_path / "out"
+    result = run(cli, "simulate", str(scenario), "-o", str(out))
+    assert result.returncode == 2
+    errors = result.stderr.strip().splitlines()
+    assert len(errors) == 1 and "stopped at t = " in errors[0] and "state '" in errors[0]
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["complete"] is False and "at t = " in summary["error"]
+    with open(out / "results.csv") as f:
+        rows = list(csv.reader(f))
+    assert len(rows) - 1 == summary["rows"] >= 1  # the rows before the failure are kept
+    assert summary["simulated_time"] < 0.5
