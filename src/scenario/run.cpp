@@ -36,7 +36,10 @@ RunSummary run_scenario(const Model& model, const Scenario& scenario, const std:
   options.muscles = scenario.muscles;
   options.joint_limits = scenario.joint_limits;
   Simulation sim(model, scenario.integrator, options, scenario.contacts);
-  sim.excitation() = scenario.stimulation;
+  sim.set_stimulation_schedule([&scenario](double t, Eigen::VectorXd& u) {
+    for (size_t m = 0; m < scenario.stimulation.size(); ++m)
+      u[m] = scenario.stimulation[m].value(t);
+  });
   std::vector<EquilibriumStatus> statuses;
   const Eigen::VectorXd y0 = sim.rest_state(scenario.initial_q, scenario.initial_gamma, &statuses);
   for (int m = 0; m < model.nmuscle(); ++m) {

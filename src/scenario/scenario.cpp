@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <map>
 #include <numbers>
+#include <sstream>
 #include <stdexcept>
 
 #include "model/load_model.hpp"
@@ -15,6 +16,13 @@ namespace fs = std::filesystem;
 using yaml::MapReader;
 
 constexpr double kDegree = std::numbers::pi / 180;
+
+// "field[i]" (an ostringstream: GCC 12 warns falsely on some string operator+ chains).
+std::string indexed(const std::string& field, size_t i) {
+  std::ostringstream out;
+  out << field << "[" << i << "]";
+  return out.str();
+}
 
 // The value of an optional key, or an undefined node (false in a condition) when absent.
 YAML::Node present(MapReader& map, std::string_view key) {
@@ -108,20 +116,42 @@ LoadedScenario load_scenario(const std::string& file) {
       if (s.initial_gamma > 1) reader.fail(g, m.field("gamma"), "must be in [0, 1]");
     }
   }
-  s.stimulation = Eigen::VectorXd::Zero(model.nmuscle());
+  // Stimulation: a constant or a piecewise-linear profile per muscle, in [0, 1].
+  const auto stimulation_value = [&](const YAML::Node& node, const std::string& field) {
+    const double u = reader.non_negative(node, field);
+    if (u > 1) reader.fail(node, field, "stimulation must be in [0, 1]");
+    return u;
+  };
+  const auto profile = [&](const YAML::Node& node, const std::string& field) {
+    if (!node.IsMap()) return PiecewiseLinear<double>({0.0}, {stimulation_value(node, field)});
+    MapReader p(reader, node, field, {"times", "values"});
+    const YAML::Node times = p.required("times"), values = p.required("values");
+    reader.require_sequence(times, p.field("times"));
+    reader.require_sequence(values, p.field("values"));
+    if (times.size() == 0 || times.size() != values.size()) {
+      reader.fail(values, p.field("values"), "needs as many entries as times (at least one)");
+    }
+    std::vector<double> t, u;
+    for (size_t i = 0; i < times.size(); ++i) {
+      const std::string time_field = indexed(p.field("times"), i);
+      t.push_back(reader.number(times[i], time_field));
+      if (i > 0 && !(t[i] > t[i - 1])) reader.fail(times[i], time_field, "times must increase");
+      u.push_back(stimulation_value(values[i], indexed(p.field("values"), i)));
+    }
+    return PiecewiseLinear<double>(t, u);
+  };
+  s.stimulation.assign(model.nmuscle(), PiecewiseLinear<double>({0.0}, {0.0}));
   if (const YAML::Node n = present(top, "stimulation")) {
     MapReader m(reader, n, "stimulation", {});
     if (const YAML::Node d = present(m, "default")) {
-      s.stimulation.setConstant(reader.non_negative(d, m.field("default")));
+      s.stimulation.assign(model.nmuscle(), profile(d, m.field("default")));
     }
     for (const auto& item : n) {
       const std::string name = item.first.as<std::string>();
       if (name == "default") continue;
       const int id = model.muscle_id(name);
       if (id < 0) reader.fail(item.first, m.field(name), "no muscle named '" + name + "'");
-      const double u = reader.non_negative(item.second, m.field(name));
-      if (u > 1) reader.fail(item.second, m.field(name), "stimulation must be in [0, 1]");
-      s.stimulation[id] = u;
+      s.stimulation[id] = profile(item.second, m.field(name));
     }
   }
 

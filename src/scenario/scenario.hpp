@@ -10,19 +10,21 @@
 //   initial:
 //     posture: {elbow_r_flex_ext: -10}   # deg (DoFs not named: 0)
 //     gamma: 0.01                        # calcium level; muscles start in static equilibrium
-//   stimulation: {default: 0.01, EF_r: 1.0}   # constant u per muscle
+//   stimulation: {default: 0.01, EF_r: 1.0,    # u per muscle: a constant, or piecewise linear
+//                 EE_r: {times: [0, 0.1, 0.2], values: [0, 1, 0]}}   # (held outside the knots)
 //   contacts:
 //     planes: [{name: floor, point: [0, 0, 0], normal: [0, 0, 1]}]
 //     spheres: [{name: heel_r, body: foot_r, center: [0, 0, -0.04], radius: 0.03}]
 //     pairs: [{sphere: heel_r, plane: floor, mu_static: 0.9, mu_kinetic: 0.8}]
 //
-// Controllers, root motion, time-varying stimulation and prescribed loads come with later
+// Controllers, root motion and prescribed loads come with later
 // parts of the simulation issue.
 #pragma once
 
 #include <string>
 
 #include "contact/contact.hpp"
+#include "math/piecewise_linear.hpp"
 #include "model/model.hpp"
 #include "simulation/integrator.hpp"
 #include "simulation/rhs.hpp"
@@ -37,7 +39,7 @@ struct Scenario {
   bool muscles = true, joint_limits = true;
   Eigen::VectorXd initial_q;  // nq, rad
   double initial_gamma = 0.01;
-  Eigen::VectorXd stimulation;  // nmuscle
+  std::vector<PiecewiseLinear<double>> stimulation;  // u(t) per muscle
   ContactModel contacts;
 };
 

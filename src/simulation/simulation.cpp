@@ -34,7 +34,8 @@ Simulation::Simulation(const Model& model, const IntegratorSettings& settings,
       data_(model),
       integrator_(
           layout_.size,
-          [this](double, const double* y, double* ydot) {
+          [this](double t, const double* y, double* ydot) {
+            if (schedule_) schedule_(t, data_.muscle_excitation);
             evaluate_rhs(model_, data_, options_, y, ydot);
           },
           settings, [this](int i) { return state_name(model_, i); }),
@@ -79,6 +80,7 @@ void Simulation::reset(double t0, const Eigen::Ref<const Eigen::VectorXd>& y0) {
   time_ = t0;
   integrator_.reset(t0, y_);
   started_ = true;
+  if (schedule_) schedule_(t0, data_.muscle_excitation);
   evaluate_rhs(model_, data_, options_, y_.data(), scratch_.data());  // stage results at y0
 }
 
@@ -99,6 +101,7 @@ const Eigen::VectorXd& Simulation::advance_to(double t) {
   time_ = t;
   // The integrator's last evaluation may lie past t; evaluate once at (t, y) so that data()
   // and contact_data() describe the returned state.
+  if (schedule_) schedule_(t, data_.muscle_excitation);
   evaluate_rhs(model_, data_, options_, y_.data(), scratch_.data());
   return y_;
 }

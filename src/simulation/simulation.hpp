@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <functional>
 #include <vector>
 
 #include "contact/contact.hpp"
@@ -43,6 +44,10 @@ class Simulation {
   // The stimulation u of each muscle, held constant between steps (a change is a jump the
   // error control sees; reset() afterwards for a clean restart).
   Eigen::VectorXd& excitation() { return data_.muscle_excitation; }
+  // Or a stimulation that varies in time: `schedule(t, u)` writes u(t) before every
+  // right-hand side (and at every returned state). Empty: the constant excitation().
+  using Schedule = std::function<void(double t, Eigen::VectorXd& u)>;
+  void set_stimulation_schedule(Schedule schedule) { schedule_ = std::move(schedule); }
   const Model& model() const { return model_; }
   Data& data() { return data_; }
   IntegratorStats stats() const { return integrator_.stats(); }
@@ -57,6 +62,7 @@ class Simulation {
   StateLayout layout_;
   Data data_;
   Integrator integrator_;
+  Schedule schedule_;
   Eigen::VectorXd y_, scratch_;
   double time_ = 0;
   bool started_ = false;

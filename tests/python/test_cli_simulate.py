@@ -1,6 +1,7 @@
 """`allmin simulate`: a scenario runs and writes its results folder; bad scenarios give one
 FILE:LINE error and a non-zero exit."""
 import csv
+import math
 import json
 import pathlib
 import subprocess
@@ -124,3 +125,44 @@ def test_failure_keeps_results_marked_incomplete(cli, tmp_path):
         rows = list(csv.reader(f))
     assert len(rows) - 1 == summary["rows"] >= 1  # the rows before the failure are kept
     assert summary["simulated_time"] < 0.5
+
+
+def test_piecewise_linear_stimulation_drives_gamma_as_the_closed_form(cli, tmp_path, model):
+    # u(t) = r t for EE_r (knots 0 -> 0, 0.5 s -> 1) from gamma(0) = 0: eq. 3 gives
+    # gamma(t) = r (t - (1 - exp(-M_H t)) / M_H). The run uses rtol = atol = 1e-9; gamma's ODE
+    # is linear and contractive, so its global error stays a small multiple of that: the
+    # bound 1e-6 is loose by three orders.
+    scenario = tmp_path / "ramp.yaml"
+    scenario.write_text(
+        "format: allmin-scenario/1\nduration: 0.5\noutput_rate: 20\n"
+        "integrator: {kind: cvode_bdf, rtol: 1.0e-9, atol: 1.0e-9}\n"
+        "initial: {gamma: 0.0}\n"
+        "stimulation:\n  EE_r: {times: [0, 0.5], values: [0, 1]}\n")
+    result = run(cli, "simulate", str(scenario), "-o", str(tmp_path / "out"))
+    assert result.returncode == 0, result.stderr
+    with open(tmp_path / "out" / "results.csv") as f:
+        rows = list(csv.reader(f))
+    header = rows[0]
+    g, other = header.index("gamma/EE_r"), header.index("gamma/EF_r")
+    M = 11.3  # M_H of the bundled model (models/allmin.yaml, activation.M_H)
+    r = 2.0
+    for row in rows[1:]:
+        t = float(row[0])
+        expected = r * (t - (1 - math.exp(-M * t)) / M)
+        assert float(row[g]) == pytest.approx(expected, abs=1e-6), t
+        assert float(row[other]) == 0.0
+
+
+@pytest.mark.parametrize("stim, message", [
+    ("{EE_r: {times: [0, 0.5], values: [0]}}", "as many entries as times"),
+    ("{EE_r: {times: [0.5, 0.1], values: [0, 1]}}", "times must increase"),
+    ("{EE_r: {times: [0, 0.5], values: [0, 2]}}", "must be in [0, 1]"),
+    ("{EE_r: {time: [0], values: [0]}}", "unknown key 'time'"),
+])
+def test_bad_stimulation_profiles(cli, tmp_path, stim, message):
+    scenario = tmp_path / "bad.yaml"
+    scenario.write_text(BASE + "stimulation: " + stim + "\n")
+    result = run(cli, "simulate", str(scenario), "-o", str(tmp_path / "out"))
+    assert result.returncode == 1
+    assert result.stderr.startswith(f"{scenario}:3:"), result.stderr
+    assert message in result.stderr, result.stderr
