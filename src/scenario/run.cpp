@@ -21,6 +21,30 @@ std::string pair_name(const ContactModel& c, int i) {
   return c.spheres[p.sphere].name + "-" + c.planes[p.plane].name;
 }
 
+// OpenSim 4 storage of the states (version=1, inDegrees=no), named as OpenSim 4 state
+// variables: /jointset/<joint>/<dof>/value and /speed for every joint DoF (a free root's
+// coordinates are left out), /forceset/<muscle>/activation and /fiber_length.
+void write_opensim_states(const Model& model, const fs::path& file, const std::vector<double>& rows,
+                          long nrows) {
+  std::ofstream sto(file);
+  if (!sto) throw std::runtime_error(file.string() + ": cannot write");
+  const long ncols = 1 + 2 * (model.nv - model.root_nv()) + 2 * model.nmuscle();
+  sto << "states\nversion=1\nnRows=" << nrows << "\nnColumns=" << ncols
+      << "\ninDegrees=no\nendheader\ntime";
+  for (int d = model.root_nv(); d < model.nv; ++d) {
+    const std::string base =
+        "/jointset/" + model.joint_names[model.dof_joint[d]] + "/" + model.dof_names[d];
+    sto << "\t" << base << "/value\t" << base << "/speed";
+  }
+  for (const auto& name : model.muscle_names) {
+    sto << "\t/forceset/" << name << "/activation\t/forceset/" << name << "/fiber_length";
+  }
+  sto << "\n" << std::setprecision(12);
+  for (size_t i = 0; i < rows.size(); ++i) {
+    sto << rows[i] << ((i + 1) % static_cast<size_t>(ncols) == 0 ? "\n" : "\t");
+  }
+}
+
 }  // namespace
 
 RunSummary run_scenario(const Model& model, const Scenario& scenario, const std::string& out_dir,
@@ -65,6 +89,8 @@ RunSummary run_scenario(const Model& model, const Scenario& scenario, const std:
 
   Data energy_data(model);
   RunSummary summary;
+  // The OpenSim states (written after the run, when the row count is known).
+  std::vector<double> sto_rows;
   const auto write_row = [&](double t) {
     const Eigen::VectorXd& y = sim.state();
     const Data& d = sim.data();
@@ -88,6 +114,15 @@ RunSummary run_scenario(const Model& model, const Scenario& scenario, const std:
     const Energy e = energy(model, energy_data, y.head(model.nq), y.segment(layout.qd, model.nv));
     csv << "," << e.kinetic << "," << e.potential << "\n";
     ++summary.rows;
+    sto_rows.push_back(t);
+    for (int dof = model.root_nv(); dof < model.nv; ++dof) {
+      sto_rows.push_back(y[model.nq - model.nv + dof]);
+      sto_rows.push_back(y[layout.qd + dof]);
+    }
+    for (int m = 0; m < model.nmuscle(); ++m) {
+      sto_rows.push_back(d.muscle_activity[m]);
+      sto_rows.push_back(y[layout.lce + m]);
+    }
   };
 
   const auto start = std::chrono::steady_clock::now();
@@ -117,6 +152,8 @@ RunSummary run_scenario(const Model& model, const Scenario& scenario, const std:
   summary.steps = stats.steps;
   summary.rhs_evaluations = stats.rhs_evaluations;
   csv.close();
+
+  write_opensim_states(model, fs::path(out_dir) / "states.sto", sto_rows, summary.rows);
 
   nlohmann::json j;
   j["scenario"] = scenario.file;

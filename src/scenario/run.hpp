@@ -2,6 +2,8 @@
 //   results.csv   time and named columns: q/<dof>, qd/<dof>, a/<muscle>, gamma/<muscle>,
 //                 lce/<muscle>, f/<muscle>, contact/<pair>/fx, fy, fz, fn (world, N),
 //                 energy/kinetic, energy/potential (J); one row per output time
+//   states.sto    the same run as an OpenSim 4 storage file (joint values and speeds, muscle
+//                 activations and fibre lengths, named as OpenSim state variables)
 //   summary.json  simulated and wall time, real-time factor, steps, right-hand sides,
 //                 rows, peak muscle force, and whether the run completed (with its error)
 // On an integration failure the rows written so far are kept, summary.json says

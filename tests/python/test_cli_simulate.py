@@ -166,3 +166,29 @@ def test_bad_stimulation_profiles(cli, tmp_path, stim, message):
     assert result.returncode == 1
     assert result.stderr.startswith(f"{scenario}:3:"), result.stderr
     assert message in result.stderr, result.stderr
+
+
+def test_opensim_states_file_matches_the_csv(cli, tmp_path, model):
+    out = tmp_path / "arm"
+    assert run(cli, "simulate", str(ARM), "-o", str(out)).returncode == 0
+    lines = (out / "states.sto").read_text().splitlines()
+    end = lines.index("endheader")
+    header = dict(line.split("=", 1) for line in lines[1:end])
+    assert lines[0] == "states" and header["version"] == "1" and header["inDegrees"] == "no"
+    columns = lines[end + 1].split("\t")
+    assert int(header["nColumns"]) == len(columns) == 1 + 2 * model.nv + 2 * model.n_muscles
+    rows = [[float(x) for x in line.split("\t")] for line in lines[end + 2:]]
+    assert int(header["nRows"]) == len(rows) == 51
+    assert all(len(r) == len(columns) for r in rows)
+    joints = model.dof_joints
+    assert columns[1] == f"/jointset/{joints[0]}/{model.dof_names[0]}/value"
+    assert columns[-1] == f"/forceset/{model.muscle_names[-1]}/fiber_length"
+    with open(out / "results.csv") as f:
+        table = list(csv.reader(f))
+    names = table[0]
+    last = [float(x) for x in table[-1]]
+    elbow = model.dof_names.index("elbow_r_flex_ext")
+    sto_elbow = columns.index(f"/jointset/{joints[elbow]}/elbow_r_flex_ext/value")
+    assert rows[-1][sto_elbow] == pytest.approx(last[names.index("q/elbow_r_flex_ext")], rel=1e-10)
+    sto_a = columns.index("/forceset/EF_r/activation")
+    assert rows[-1][sto_a] == pytest.approx(last[names.index("a/EF_r")], rel=1e-10)
