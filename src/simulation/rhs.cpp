@@ -70,19 +70,13 @@ void evaluate_rhs(const Model& model, Data& data, const RhsOptions& options, con
   if (root_nv > 0) {
     const Eigen::Quaterniond quat(q[3], q[4], q[5], q[6]);
     const Vec3 v = qd.segment<3>(0), w = qd.segment<3>(3);
-    dq.head<3>() = quat.normalized().toRotationMatrix() * v;
+    dq.head<3>() = data.body_pose[model.root_body].R * v;  // R from kinematics_position
     const Eigen::Quaterniond rate = quat * Eigen::Quaterniond(0, w.x(), w.y(), w.z());
     dq[3] = 0.5 * rate.w();
     dq[4] = 0.5 * rate.x();
     dq[5] = 0.5 * rate.y();
     dq[6] = 0.5 * rate.z();
   }
-}
-
-void normalize_root_quaternion(const Model& model, double* y) {
-  if (model.root_nv() == 0) return;
-  Map quat(y + 3, 4);
-  quat.normalize();
 }
 
 }  // namespace allmin

@@ -33,8 +33,4 @@ StateLayout state_layout(const Model& model, const RhsOptions& options);
 void evaluate_rhs(const Model& model, Data& data, const RhsOptions& options, const double* y,
                   double* ydot);
 
-// A free root's quaternion is normalised inside the kinematics; integrators may renormalise
-// y's quaternion between steps with this (no-op for other roots).
-void normalize_root_quaternion(const Model& model, double* y);
-
 }  // namespace allmin

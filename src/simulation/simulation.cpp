@@ -17,12 +17,13 @@ RhsOptions with_contacts(RhsOptions options, const ContactModel& contacts, Conta
   return options;
 }
 
-}  // namespace
-
-static ContactModel validated(const Model& model, ContactModel contacts) {
+// The contacts, checked and with unit normals (the member initialiser needs a value).
+ContactModel validated(const Model& model, ContactModel contacts) {
   validate_contacts(model, contacts);
   return contacts;
 }
+
+}  // namespace
 
 Simulation::Simulation(const Model& model, const IntegratorSettings& settings,
                        const RhsOptions& options, const ContactModel& contacts)

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <vector>
 
 #include "contact/contact.hpp"
 #include "model/load_model.hpp"
@@ -77,6 +78,21 @@ TEST(Contact, SettlesAtThePenetrationThatCarriesTheWeight) {
   }
 }
 
+// Releases the block at rest on an incline with tan = `slope`, at the penetration that carries
+// the normal load, and runs it for 1 s: returns the displacement along x.
+double slide_on_incline(double slope, const ContactLaw& law, std::vector<char>& sliding) {
+  const double incline = std::atan(slope);
+  const Model model = block_model(incline);
+  IntegratorSettings s;
+  s.rtol = s.atol = 1e-9;
+  Simulation sim(model, s, {}, floor_contacts(law));
+  sim.reset(0, resting_state(sim, weight_penetration(law, kG * std::cos(incline))));
+  const double x0 = sim.state()[0];
+  sim.advance_to(1.0);
+  sliding = sim.contact_data().sliding;
+  return sim.state()[0] - x0;
+}
+
 TEST(Contact, SticksBelowTheStaticFrictionLimit) {
   ContactLaw law;
   law.mu_static = 0.5;
@@ -85,17 +101,12 @@ TEST(Contact, SticksBelowTheStaticFrictionLimit) {
   // loading transient and the tipping moment push the rear spheres past mu_s F_n, and the
   // block then slides on at mu_k: a limit of the anchored-spring model, see docs.)
   const double incline = std::atan(0.3);
-  const Model model = block_model(incline);
-  IntegratorSettings s;
-  s.rtol = s.atol = 1e-9;
-  Simulation sim(model, s, {}, floor_contacts(law));
-  sim.reset(0, resting_state(sim, weight_penetration(law, kG * std::cos(incline))));
-  const double x0 = sim.state()[0];
-  sim.advance_to(1.0);
+  std::vector<char> sliding;
+  const double dx = slide_on_incline(0.3, law, sliding);
   // Sticking, the block only stretches the tangential springs: m g sin / (4 k_t) = 9e-5 m.
   const double stretch = kMass * kG * std::sin(incline) / (4 * law.tangential_stiffness);
-  EXPECT_LT(std::fabs(sim.state()[0] - x0), 2 * stretch);
-  for (size_t i = 0; i < 4; ++i) EXPECT_FALSE(sim.contact_data().sliding[i]);
+  EXPECT_LT(std::fabs(dx), 2 * stretch);
+  for (size_t i = 0; i < 4; ++i) EXPECT_FALSE(sliding[i]);
 }
 
 TEST(Contact, SlidesWithKineticFrictionAboveTheLimit) {
@@ -103,19 +114,14 @@ TEST(Contact, SlidesWithKineticFrictionAboveTheLimit) {
   law.mu_static = 0.5;
   law.mu_kinetic = 0.4;
   const double incline = std::atan(0.7);  // tan > mu_s
-  const Model model = block_model(incline);
-  IntegratorSettings s;
-  s.rtol = s.atol = 1e-9;
-  Simulation sim(model, s, {}, floor_contacts(law));
-  sim.reset(0, resting_state(sim, weight_penetration(law, kG * std::cos(incline))));
-  const double x0 = sim.state()[0];
-  sim.advance_to(1.0);
+  std::vector<char> sliding;
+  const double dx = slide_on_incline(0.7, law, sliding);
   // Sliding from rest: x = a t^2 / 2 with a = g (sin - mu_k cos). The friction is exactly
   // mu_k F_n while sliding; the stick phase before it lasts until the springs stretch by
   // mu_s F_n / k_t ~ 1e-4 m, under 1 ms: 1 % covers it.
   const double a = kG * (std::sin(incline) - law.mu_kinetic * std::cos(incline));
-  EXPECT_NEAR((sim.state()[0] - x0) / (0.5 * a), 1.0, 0.01);
-  for (size_t i = 0; i < 4; ++i) EXPECT_TRUE(sim.contact_data().sliding[i]);
+  EXPECT_NEAR(dx / (0.5 * a), 1.0, 0.01);
+  for (size_t i = 0; i < 4; ++i) EXPECT_TRUE(sliding[i]);
 }
 
 }  // namespace
