@@ -23,6 +23,8 @@ add_library(allmin_lib
   contact/contact.cpp
   simulation/rhs.cpp
   simulation/integrator.cpp
+  simulation/block_schur_solver.cpp
+  simulation/jacobian.cpp
   simulation/simulation.cpp
   scenario/scenario.cpp
   scenario/run.cpp

@@ -7,10 +7,13 @@
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <exception>
 #include <sstream>
+
+#include "simulation/block_schur_solver.hpp"
 
 namespace allmin {
 
@@ -26,6 +29,75 @@ std::string_view to_string(IntegratorKind kind) {
   return "?";
 }
 
+std::string_view to_string(JacobianMethod method) {
+  return method == JacobianMethod::structured ? "structured" : "difference_quotient";
+}
+
+std::string_view to_string(LinearSolverKind kind) {
+  return kind == LinearSolverKind::schur ? "schur" : "dense";
+}
+
+namespace {
+
+// BlockSchurSolver as a SUNDIALS direct linear solver on CVODE's dense Newton matrix
+// M = I - gamma J: CVODE keeps its own Jacobian reuse and scaling logic, only the
+// factorization and the solves are ours.
+SUNLinearSolver_Type schur_type(SUNLinearSolver) {
+  return SUNLINEARSOLVER_DIRECT;
+}
+SUNLinearSolver_ID schur_id(SUNLinearSolver) {
+  return SUNLINEARSOLVER_CUSTOM;
+}
+int schur_initialize(SUNLinearSolver) {
+  return SUNLS_SUCCESS;
+}
+int schur_setup(SUNLinearSolver solver, SUNMatrix matrix) {
+  auto& schur = *static_cast<BlockSchurSolver*>(solver->content);
+  // Recoverable: CVODE retries with a smaller step.
+  return schur.factorize(SUNDenseMatrix_Data(matrix)) ? SUNLS_SUCCESS : SUNLS_LUFACT_FAIL;
+}
+int schur_solve(SUNLinearSolver solver, SUNMatrix, N_Vector x, N_Vector b, realtype) {
+  N_VScale(1.0, b, x);
+  static_cast<BlockSchurSolver*>(solver->content)->solve(N_VGetArrayPointer(x));
+  return SUNLS_SUCCESS;
+}
+// CVODE copies the Jacobian and forms I - gamma J at every Newton-matrix setup; SUNDIALS'
+// dense versions index column by column and took ~27 % of a run of the bundled model. The
+// dense storage is contiguous (column-major, rows x columns), so both are flat loops here.
+int fast_dense_copy(SUNMatrix from, SUNMatrix to) {
+  const sunindextype n = SUNDenseMatrix_LData(from);
+  if (SUNDenseMatrix_LData(to) != n) return SUNMAT_ILL_INPUT;
+  std::copy_n(SUNDenseMatrix_Data(from), n, SUNDenseMatrix_Data(to));
+  return SUNMAT_SUCCESS;
+}
+int fast_dense_scale_add_identity(realtype c, SUNMatrix A) {
+  const sunindextype rows = SUNDenseMatrix_Rows(A), n = SUNDenseMatrix_LData(A);
+  realtype* data = SUNDenseMatrix_Data(A);
+  for (sunindextype i = 0; i < n; ++i) data[i] *= c;
+  for (sunindextype i = 0; i < std::min(rows, SUNDenseMatrix_Columns(A)); ++i)
+    data[i * rows + i] += 1;
+  return SUNMAT_SUCCESS;
+}
+
+// The same for CVODE's saved copy of J (SUNMatClone_Dense would install SUNDIALS' ops).
+SUNMatrix fast_dense_clone(SUNMatrix A) {
+  SUNMatrix clone = SUNDenseMatrix(SUNDenseMatrix_Rows(A), SUNDenseMatrix_Columns(A), A->sunctx);
+  if (clone) {
+    clone->ops->copy = fast_dense_copy;
+    clone->ops->scaleaddi = fast_dense_scale_add_identity;
+    clone->ops->clone = fast_dense_clone;
+  }
+  return clone;
+}
+
+int schur_free(SUNLinearSolver solver) {
+  solver->content = nullptr;  // owned by Integrator::Impl
+  SUNLinSolFreeEmpty(solver);
+  return SUNLS_SUCCESS;
+}
+
+}  // namespace
+
 struct Integrator::Impl {
   int size;
   RhsFunction rhs;
@@ -33,10 +105,14 @@ struct Integrator::Impl {
   std::function<std::string(int)> state_name;
   SUNContext context = nullptr;
   N_Vector y = nullptr;
+  N_Vector atol = nullptr;
   SUNMatrix matrix = nullptr;
   SUNLinearSolver solver = nullptr;
   void* memory = nullptr;
   double t = 0;
+  JacobianSupport jacobian;
+  std::unique_ptr<BlockSchurSolver> schur;
+  long jacobian_rhs_evaluations = 0;  // right-hand sides inside jacobian.evaluate
   // Why the right-hand side failed, reported after the solver returns.
   std::string rhs_failure;
   double rhs_failure_time = 0;
@@ -67,6 +143,26 @@ struct Integrator::Impl {
     return 0;
   }
 
+  static int jacobian_callback(double t, N_Vector y, N_Vector fy, SUNMatrix J, void* user, N_Vector,
+                               N_Vector, N_Vector) {
+    Impl& self = *static_cast<Impl*>(user);
+    try {
+      self.jacobian_rhs_evaluations += self.jacobian.evaluate(
+          t, N_VGetArrayPointer(y), N_VGetArrayPointer(fy), SUNDenseMatrix_Data(J));
+    } catch (const std::exception& e) {
+      self.fail(t, e.what());
+      return -1;
+    }
+    return 0;
+  }
+
+  bool structured_jacobian() const {
+    return settings.jacobian == JacobianMethod::structured && jacobian.evaluate;
+  }
+  bool schur_solver() const {
+    return settings.linear_solver == LinearSolverKind::schur && !jacobian.local_blocks.empty();
+  }
+
   std::string name(int i) const {
     std::ostringstream out;  // (string operator+ chains trip GCC 12's false -Wrestrict)
     if (state_name) {
@@ -93,12 +189,27 @@ struct Integrator::Impl {
     }
   }
 
+  // settings.atol_per_state as an N_Vector (the solvers copy it).
+  N_Vector absolute_tolerances() {
+    if (static_cast<int>(settings.atol_per_state.size()) != size) {
+      std::ostringstream message;
+      message << "atol_per_state has " << settings.atol_per_state.size() << " entries, the state "
+              << size;
+      throw IntegrationError(t, message.str());
+    }
+    if (!atol) atol = N_VNew_Serial(size, context);
+    std::copy(settings.atol_per_state.begin(), settings.atol_per_state.end(),
+              N_VGetArrayPointer(atol));
+    return atol;
+  }
+
   void destroy() {
     if (memory) cvode() ? CVodeFree(&memory) : ERKStepFree(&memory);
     if (solver) SUNLinSolFree(solver);
     if (matrix) SUNMatDestroy(matrix);
     if (y) N_VDestroy(y);
-    memory = nullptr, solver = nullptr, matrix = nullptr, y = nullptr;
+    if (atol) N_VDestroy(atol);
+    memory = nullptr, solver = nullptr, matrix = nullptr, y = nullptr, atol = nullptr;
   }
 };
 
@@ -119,10 +230,16 @@ Integrator::~Integrator() {
   if (impl_->context) SUNContext_Free(&impl_->context);
 }
 
+void Integrator::set_jacobian(JacobianSupport jacobian) {
+  impl_->jacobian = std::move(jacobian);
+  impl_->schur.reset();
+}
+
 void Integrator::reset(double t0, const Eigen::Ref<const Eigen::VectorXd>& y0) {
   Impl& s = *impl_;
   s.destroy();
   s.t = t0;
+  s.jacobian_rhs_evaluations = 0;
   s.rhs_failure.clear();
   s.y = N_VNew_Serial(s.size, s.context);
   Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(s.y), s.size) = y0;
@@ -132,12 +249,35 @@ void Integrator::reset(double t0, const Eigen::Ref<const Eigen::VectorXd>& y0) {
     s.check(CVodeInit(s.memory, &Impl::callback, t0, s.y), "CVodeInit");
     s.check(CVodeSetUserData(s.memory, &s), "CVodeSetUserData");
     s.check(CVodeSetErrFile(s.memory, nullptr), "CVodeSetErrFile");  // we report errors
-    s.check(CVodeSStolerances(s.memory, o.rtol, o.atol), "CVodeSStolerances");
+    if (o.atol_per_state.empty()) {
+      s.check(CVodeSStolerances(s.memory, o.rtol, o.atol), "CVodeSStolerances");
+    } else {
+      s.check(CVodeSVtolerances(s.memory, o.rtol, s.absolute_tolerances()), "CVodeSVtolerances");
+    }
     s.matrix = SUNDenseMatrix(s.size, s.size, s.context);
-    s.solver = SUNLinSol_Dense(s.y, s.matrix, s.context);
+    s.matrix->ops->copy = fast_dense_copy;
+    s.matrix->ops->scaleaddi = fast_dense_scale_add_identity;
+    s.matrix->ops->clone = fast_dense_clone;  // CVODE's saved Jacobian
+    if (s.schur_solver()) {
+      if (!s.schur) s.schur = std::make_unique<BlockSchurSolver>(s.size, s.jacobian.local_blocks);
+      s.solver = SUNLinSolNewEmpty(s.context);
+      s.solver->content = s.schur.get();
+      s.solver->ops->gettype = schur_type;
+      s.solver->ops->getid = schur_id;
+      s.solver->ops->initialize = schur_initialize;
+      s.solver->ops->setup = schur_setup;
+      s.solver->ops->solve = schur_solve;
+      s.solver->ops->free = schur_free;
+    } else {
+      s.solver = SUNLinSol_Dense(s.y, s.matrix, s.context);
+    }
     s.check(CVodeSetLinearSolver(s.memory, s.solver, s.matrix), "CVodeSetLinearSolver");
+    if (s.structured_jacobian())
+      s.check(CVodeSetJacFn(s.memory, &Impl::jacobian_callback), "CVodeSetJacFn");
     s.check(CVodeSetMaxNumSteps(s.memory, o.max_steps), "CVodeSetMaxNumSteps");
     if (o.max_step > 0) s.check(CVodeSetMaxStep(s.memory, o.max_step), "CVodeSetMaxStep");
+    if (o.max_order > 0) s.check(CVodeSetMaxOrd(s.memory, o.max_order), "CVodeSetMaxOrd");
+    if (o.stability_limit_detection) s.check(CVodeSetStabLimDet(s.memory, 1), "CVodeSetStabLimDet");
   } else {
     s.memory = ERKStepCreate(&Impl::callback, t0, s.y, s.context);
     if (!s.memory) throw IntegrationError(t0, "SUNDIALS ERKStepCreate failed");
@@ -146,7 +286,12 @@ void Integrator::reset(double t0, const Eigen::Ref<const Eigen::VectorXd>& y0) {
     s.check(ERKStepSetMaxNumSteps(s.memory, o.max_steps), "ERKStepSetMaxNumSteps");
     if (o.kind == IntegratorKind::arkode_erk) {
       s.check(ERKStepSetTableNum(s.memory, ARKODE_DORMAND_PRINCE_7_4_5), "ERKStepSetTableNum");
-      s.check(ERKStepSStolerances(s.memory, o.rtol, o.atol), "ERKStepSStolerances");
+      if (o.atol_per_state.empty()) {
+        s.check(ERKStepSStolerances(s.memory, o.rtol, o.atol), "ERKStepSStolerances");
+      } else {
+        s.check(ERKStepSVtolerances(s.memory, o.rtol, s.absolute_tolerances()),
+                "ERKStepSVtolerances");
+      }
       if (o.max_step > 0) s.check(ERKStepSetMaxStep(s.memory, o.max_step), "ERKStepSetMaxStep");
     } else {
       s.check(ERKStepSetTableNum(s.memory, ARKODE_ZONNEVELD_5_3_4), "ERKStepSetTableNum");
@@ -187,14 +332,33 @@ IntegratorStats Integrator::stats() const {
     CVodeGetNumRhsEvals(s.memory, &value), out.rhs_evaluations = value;
     CVodeGetNumJacEvals(s.memory, &value), out.jacobian_evaluations = value;
     CVodeGetNumErrTestFails(s.memory, &value), out.error_test_failures = value;
-    // The difference-quotient Jacobian's own evaluations.
+    // The Jacobian's own evaluations (CVODE's difference quotients, or the caller's).
     CVodeGetNumLinRhsEvals(s.memory, &value), out.rhs_evaluations += value;
+    out.rhs_evaluations += s.jacobian_rhs_evaluations;
+    CVodeGetNumLinSolvSetups(s.memory, &value), out.linear_setups = value;
+    CVodeGetNumNonlinSolvIters(s.memory, &value), out.nonlinear_iterations = value;
+    CVodeGetNumNonlinSolvConvFails(s.memory, &value), out.nonlinear_failures = value;
   } else {
     long explicit_evals = 0;
     ERKStepGetNumSteps(s.memory, &value), out.steps = value;
     ERKStepGetNumRhsEvals(s.memory, &explicit_evals), out.rhs_evaluations = explicit_evals;
     ERKStepGetNumErrTestFails(s.memory, &value), out.error_test_failures = value;
   }
+  return out;
+}
+
+Eigen::VectorXd Integrator::weighted_local_errors() const {
+  const Impl& s = *impl_;
+  if (!s.memory || !s.cvode()) return {};
+  N_Vector errors = N_VClone(s.y), weights = N_VClone(s.y);
+  Eigen::VectorXd out;
+  if (CVodeGetEstLocalErrors(s.memory, errors) == CV_SUCCESS &&
+      CVodeGetErrWeights(s.memory, weights) == CV_SUCCESS) {
+    out = Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(errors), s.size)
+              .cwiseProduct(Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(weights), s.size));
+  }
+  N_VDestroy(errors);
+  N_VDestroy(weights);
   return out;
 }
 

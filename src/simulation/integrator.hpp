@@ -1,7 +1,9 @@
 // Time integration of dy/dt = f(t, y) with SUNDIALS (not hand-written error control):
-//   cvode_bdf    CVODE, variable-order BDF with Newton iterations and a dense direct linear
-//                solver (CVODE's difference-quotient Jacobian): the accurate default for this
-//                stiff system (stiff tendons);
+//   cvode_bdf    CVODE, variable-order BDF with Newton iterations: the accurate default for
+//                this stiff system (stiff tendons). The Newton matrix comes from the caller's
+//                Jacobian (set_jacobian) or CVODE's difference quotients, and is solved by
+//                dense LU or, with the caller's block structure, by a Schur complement
+//                (block_schur_solver.hpp);
 //   arkode_erk   ARKODE ERKStep, adaptive explicit Runge-Kutta (Dormand-Prince 5(4));
 //   fixed_step   ARKODE ERKStep at a fixed step (classical-order-4 Zonneveld table).
 // advance_to() returns y at any requested time by the integrator's own interpolation (dense
@@ -14,6 +16,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace allmin {
 
@@ -21,13 +24,29 @@ enum class IntegratorKind { cvode_bdf, arkode_erk, fixed_step };
 
 std::string_view to_string(IntegratorKind kind);
 
+// cvode_bdf only. `structured` and `schur` take effect when set_jacobian supplied a Jacobian
+// (for `structured`) and local blocks (for `schur`); otherwise CVODE's difference-quotient
+// Jacobian and dense LU are used.
+enum class JacobianMethod { difference_quotient, structured };
+enum class LinearSolverKind { dense, schur };
+
+std::string_view to_string(JacobianMethod method);
+std::string_view to_string(LinearSolverKind kind);
+
 struct IntegratorSettings {
   IntegratorKind kind = IntegratorKind::cvode_bdf;
   double rtol = 1e-6;
   double atol = 1e-8;
-  double fixed_step = 1e-4;  // s, fixed_step only
-  double max_step = 0;       // s, 0 = no limit
-  long max_steps = 1000000;  // internal steps per advance_to
+  // Absolute tolerance per state, replacing atol when not empty (one entry per state). States
+  // in different units (rad, rad/s, m, the calcium level) need different ones.
+  std::vector<double> atol_per_state;
+  double fixed_step = 1e-4;                // s, fixed_step only
+  double max_step = 0;                     // s, 0 = no limit
+  long max_steps = 1000000;                // internal steps per advance_to
+  int max_order = 0;                       // cvode_bdf: BDF order limit 1-5, 0 = CVODE's 5
+  bool stability_limit_detection = false;  // cvode_bdf: CVodeSetStabLimDet
+  JacobianMethod jacobian = JacobianMethod::structured;
+  LinearSolverKind linear_solver = LinearSolverKind::schur;
 };
 
 // f(t, y, ydot); may throw NonFiniteState (or any exception), which stops the integration.
@@ -44,8 +63,22 @@ class IntegrationError : public std::runtime_error {
   double time_;
 };
 
+// A Jacobian J = df/dy from the caller, and the block structure the Newton solver exploits.
+struct JacobianSupport {
+  // Writes J at (t, y) into `jacobian` (column-major, size x size, every entry); fy = f(t, y).
+  // Returns how many right-hand sides it evaluated (counted in IntegratorStats). May throw.
+  std::function<int(double t, const double* y, const double* fy, double* jacobian)> evaluate;
+  // Disjoint groups of state indices (at most BlockSchurSolver::kMaxBlockSize each) with
+  // J[a, b] = 0 for a and b in different groups: each couples only to itself and to the
+  // indices in no group.
+  std::vector<std::vector<int>> local_blocks;
+};
+
 struct IntegratorStats {
   long steps = 0, rhs_evaluations = 0, jacobian_evaluations = 0, error_test_failures = 0;
+  long linear_setups = 0;         // Newton-matrix factorizations (cvode_bdf)
+  long nonlinear_iterations = 0;  // Newton iterations (cvode_bdf)
+  long nonlinear_failures = 0;    // Newton convergence failures (cvode_bdf)
 };
 
 class Integrator {
@@ -57,11 +90,17 @@ class Integrator {
   Integrator(const Integrator&) = delete;
   Integrator& operator=(const Integrator&) = delete;
 
+  // Takes effect at the next reset (cvode_bdf only; see JacobianMethod, LinearSolverKind).
+  void set_jacobian(JacobianSupport jacobian);
+
   void reset(double t0, const Eigen::Ref<const Eigen::VectorXd>& y0);
   // Integrates to t_out > time() and writes y(t_out). Throws IntegrationError.
   void advance_to(double t_out, Eigen::Ref<Eigen::VectorXd> y_out);
   double time() const;
   IntegratorStats stats() const;
+  // cvode_bdf: the last step's local error estimate times the error weights, per state (> 1
+  // fails the error test): which states limit the step size. Empty for the other kinds.
+  Eigen::VectorXd weighted_local_errors() const;
 
  private:
   struct Impl;

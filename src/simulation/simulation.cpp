@@ -1,5 +1,6 @@
 #include "simulation/simulation.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -25,6 +26,15 @@ ContactModel validated(const Model& model, ContactModel contacts) {
 
 }  // namespace
 
+std::vector<double> absolute_tolerances(const StateLayout& layout, const StateTolerances& atol) {
+  std::vector<double> out(static_cast<size_t>(layout.size), atol.anchor);
+  std::fill(out.begin() + layout.q, out.begin() + layout.qd, atol.q);
+  std::fill(out.begin() + layout.qd, out.begin() + layout.lce, atol.qd);
+  std::fill(out.begin() + layout.lce, out.begin() + layout.gamma, atol.lce);
+  std::fill(out.begin() + layout.gamma, out.begin() + layout.contact, atol.gamma);
+  return out;
+}
+
 Simulation::Simulation(const Model& model, const IntegratorSettings& settings,
                        const RhsOptions& options, const ContactModel& contacts)
     : model_(model),
@@ -34,14 +44,26 @@ Simulation::Simulation(const Model& model, const IntegratorSettings& settings,
       layout_(state_layout(model, options_)),
       data_(model),
       integrator_(
-          layout_.size,
-          [this](double t, const double* y, double* ydot) {
-            if (schedule_) schedule_(t, data_.muscle_excitation);
-            evaluate_rhs(model_, data_, options_, y, ydot);
-          },
+          layout_.size, [this](double t, const double* y, double* ydot) { evaluate(t, y, ydot); },
           settings, [this](int i) { return state_name(model_, i); }),
+      jacobian_(model_, options_),
       y_(Eigen::VectorXd::Zero(layout_.size)),
-      scratch_(layout_.size) {}
+      scratch_(layout_.size) {
+  // The Newton matrix from the model's structure (jacobian.hpp, block_schur_solver.hpp).
+  JacobianSupport support;
+  support.local_blocks = jacobian_.local_blocks();
+  support.evaluate = [this](double t, const double* y, const double*, double* jacobian) {
+    return jacobian_.evaluate(
+        data_, [this](double tt, const double* yy, double* ydot) { evaluate(tt, yy, ydot); }, t, y,
+        jacobian);
+  };
+  integrator_.set_jacobian(std::move(support));
+}
+
+void Simulation::evaluate(double t, const double* y, double* ydot) {
+  if (schedule_) schedule_(t, data_.muscle_excitation);
+  evaluate_rhs(model_, data_, options_, y, ydot);
+}
 
 Eigen::VectorXd Simulation::rest_state(const Eigen::Ref<const Eigen::VectorXd>& q, double gamma,
                                        std::vector<EquilibriumStatus>* statuses) const {

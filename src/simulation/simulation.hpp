@@ -11,9 +11,22 @@
 #include "model/data.hpp"
 #include "muscles/equilibrium.hpp"
 #include "simulation/integrator.hpp"
+#include "simulation/jacobian.hpp"
 #include "simulation/rhs.hpp"
 
 namespace allmin {
+
+// Absolute tolerances by state type, for IntegratorSettings::atol_per_state: the states are
+// in different units, and the velocities of light, lightly damped DoFs (wrists, neck) would
+// otherwise set the step size (docs/simulation.md, "Tolerances").
+struct StateTolerances {
+  double q = 1e-5;       // rad (m for a free root's position)
+  double qd = 1e-3;      // rad/s, m/s
+  double lce = 1e-6;     // m
+  double gamma = 1e-5;   // calcium level, 0-1
+  double anchor = 1e-5;  // m
+};
+std::vector<double> absolute_tolerances(const StateLayout& layout, const StateTolerances& atol);
 
 class Simulation {
  public:
@@ -51,6 +64,7 @@ class Simulation {
   const Model& model() const { return model_; }
   Data& data() { return data_; }
   IntegratorStats stats() const { return integrator_.stats(); }
+  const Integrator& integrator() const { return integrator_; }
   const StateLayout& layout() const { return layout_; }
   const ContactData& contact_data() const { return contact_data_; }
 
@@ -62,10 +76,14 @@ class Simulation {
   StateLayout layout_;
   Data data_;
   Integrator integrator_;
+  StructuredJacobian jacobian_;
   Schedule schedule_;
   Eigen::VectorXd y_, scratch_;
   double time_ = 0;
   bool started_ = false;
+
+  // The right-hand side with its inputs at t (the stimulation schedule), on data_.
+  void evaluate(double t, const double* y, double* ydot);
 };
 
 }  // namespace allmin

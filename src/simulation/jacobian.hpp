@@ -1,0 +1,61 @@
+// The Jacobian J = df/dy of the whole-model right-hand side (rhs.hpp), assembled from the
+// model's structure instead of one difference quotient per state:
+//
+//   columns q, qd (nq + nv):  difference quotients of the full right-hand side;
+//   columns l_CE_m, gamma_m:  each muscle's rows depend only on its own (l_CE, gamma) and on
+//                             L, dL/dt, so all muscles are perturbed at once in the muscle
+//                             stage (one stage call per column type); their effect on the
+//                             skeleton is exact through the chain rule,
+//                             d qdd / d l_CE_m = M^-1 (-dL_m/dq)^T dF_m/dl_CE_m;
+//   columns of anchors:       likewise per coordinate for all pairs at once in the contact
+//                             stage, d qdd / d a = M^-1 J_p^T df/da for each pair's force f.
+//
+// For the bundled model (40 + 72 columns) that is 41 right-hand sides plus three muscle
+// stages instead of 112 right-hand sides. The local blocks (one muscle's l_CE and gamma, one
+// pair's anchor) are what BlockSchurSolver eliminates.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "contact/contact.hpp"
+#include "model/data.hpp"
+#include "simulation/integrator.hpp"
+#include "simulation/rhs.hpp"
+
+namespace allmin {
+
+class StructuredJacobian {
+ public:
+  // `options` as for evaluate_rhs (contacts included); both must outlive this object.
+  StructuredJacobian(const Model& model, const RhsOptions& options);
+
+  // The state groups that couple only to q and qd: {l_CE_m, gamma_m} per muscle, the three
+  // anchor coordinates per contact pair.
+  std::vector<std::vector<int>> local_blocks() const;
+
+  // J at (t, y) into `jacobian` (column-major, size x size). `rhs(t, y, ydot)` must be the
+  // right-hand side with its inputs (stimulation, loads) at t, evaluating evaluate_rhs on
+  // `data`. Leaves `data` at an arbitrary perturbed state. Returns the number of rhs calls.
+  int evaluate(Data& data, const RhsFunction& rhs, double t, const double* y, double* jacobian);
+
+  // The forward-difference step for state i at value y: sqrt(eps) max(|y|, typical size of
+  // the state), exact in binary (typical: 1 rad, rad/s or m; l_CEopt; 0.1 for gamma).
+  double difference_step(int i, double y) const;
+
+ private:
+  const Model& model_;
+  RhsOptions options_;
+  StateLayout layout_;
+  ContactData contact_scratch_;
+  // Workspace (no allocation in evaluate).
+  Eigen::VectorXd y_, f0_, f_;
+  Eigen::VectorXd lce0_, gamma0_, force0_, dlce0_, dgamma0_, step_;
+  Eigen::MatrixXd skeleton_response_;  // M^-1 (-dL/dq)^T, nv x nmuscle
+  Eigen::VectorXd tau_;
+  std::vector<Vec3> contact_force0_;
+  Eigen::VectorXd anchor_rates0_, anchor_rates_, anchors_;
+  std::vector<Vec6> applied_wrench0_;
+};
+
+}  // namespace allmin
