@@ -6,6 +6,7 @@
 
 #include "multibody/applied_loads.hpp"
 #include "multibody/kinematics.hpp"
+#include "multibody/root_motion.hpp"
 
 namespace allmin {
 
@@ -13,7 +14,8 @@ ContactData::ContactData(const ContactModel& contacts)
     : force(contacts.pairs.size(), Vec3::Zero()),
       normal_force(contacts.pairs.size(), 0.0),
       penetration(contacts.pairs.size(), 0.0),
-      sliding(contacts.pairs.size(), 0) {}
+      sliding(contacts.pairs.size(), 0),
+      point(contacts.pairs.size(), Vec3::Zero()) {}
 
 namespace {
 
@@ -37,13 +39,26 @@ void validate_contacts(const Model& model, ContactModel& contacts) {
     if (!plane.point.allFinite())
       invalid(entry("planes", i, "point"), plane.point.norm(), "must be finite");
     plane.normal /= norm;
+    if (plane.frame == PlaneFrame::vehicle && model.root_mode != RootMode::prescribed) {
+      throw std::invalid_argument(entry("planes", i, "frame") +
+                                  ": 'vehicle' needs a prescribed root (root mode prescribed)");
+    }
   }
   for (size_t i = 0; i < contacts.spheres.size(); ++i) {
     const ContactSphere& sphere = contacts.spheres[i];
     if (sphere.body < 0 || sphere.body >= model.nbody())
       invalid(entry("spheres", i, "body"), sphere.body, "must be a body id of the model");
-    if (!(sphere.radius > 0) || !std::isfinite(sphere.radius))
+    if (sphere.ellipsoid()) {
+      if (!(sphere.radii.minCoeff() > 0) || !sphere.radii.allFinite())
+        invalid(entry("spheres", i, "radii"), sphere.radii.minCoeff(),
+                "must all be positive (the smallest)");
+      if (!sphere.rotation.allFinite() ||
+          !(sphere.rotation.transpose() * sphere.rotation).isIdentity(1e-9))
+        invalid(entry("spheres", i, "rotation"), sphere.rotation.determinant(),
+                "must be a rotation matrix (its determinant)");
+    } else if (!(sphere.radius > 0) || !std::isfinite(sphere.radius)) {
       invalid(entry("spheres", i, "radius"), sphere.radius, "must be positive");
+    }
     if (!sphere.center.allFinite())
       invalid(entry("spheres", i, "center"), sphere.center.norm(), "must be finite");
   }
@@ -77,19 +92,41 @@ void validate_contacts(const Model& model, ContactModel& contacts) {
 
 namespace {
 
-// The sphere's point nearest the plane (its lowest point), world.
-Vec3 contact_point(const Data& data, const ContactSphere& sphere, const ContactPlane& plane) {
-  return data.body_pose[sphere.body].apply(sphere.center) - sphere.radius * plane.normal;
+// The plane's frame in the world: the identity, or the vehicle frame of a prescribed root.
+Transform plane_frame(const Model& model, const Data& data, const ContactPlane& plane) {
+  return plane.frame == PlaneFrame::vehicle ? vehicle_pose(model, data) : Transform{};
+}
+
+// The velocity of the plane frame's material point at world point p.
+Vec3 plane_frame_velocity(const Data& data, const ContactPlane& plane, const Vec3& p) {
+  if (plane.frame == PlaneFrame::world) return Vec3::Zero();
+  return data.root_velocity.tail<3>() + data.root_velocity.head<3>().cross(p);
+}
+
+// The body's point deepest below the plane (world normal n): for a sphere c - r n; for an
+// ellipsoid x = c + Q E u (|u| = 1, Q its axes in the world, E = diag(radii)) the minimiser
+// of n.x, c - Q E^2 Q^T n / |E Q^T n|.
+Vec3 contact_point(const Data& data, const ContactSphere& sphere, const Vec3& n) {
+  const Transform& pose = data.body_pose[sphere.body];
+  const Vec3 c = pose.apply(sphere.center);
+  if (!sphere.ellipsoid()) return c - sphere.radius * n;
+  const Mat3 Q = pose.R * sphere.rotation;
+  const Vec3 En = sphere.radii.cwiseProduct(Q.transpose() * n);
+  return c - Q * sphere.radii.cwiseProduct(En) / En.norm();
 }
 
 }  // namespace
 
-void initial_anchors(const Model&, const ContactModel& contacts, const Data& data,
+void initial_anchors(const Model& model, const ContactModel& contacts, const Data& data,
                      double* anchors) {
   for (size_t i = 0; i < contacts.pairs.size(); ++i) {
     const ContactPair& pair = contacts.pairs[i];
     const ContactPlane& plane = contacts.planes[pair.plane];
-    const Vec3 p = contact_point(data, contacts.spheres[pair.sphere], plane);
+    const Transform frame = plane_frame(model, data, plane);
+    const Vec3 n = frame.R * plane.normal;
+    // The contact point in the plane's frame, projected onto the plane.
+    const Vec3 p =
+        frame.R.transpose() * (contact_point(data, contacts.spheres[pair.sphere], n) - frame.p);
     Eigen::Map<Vec3>(anchors + 3 * i) = p - plane.normal.dot(p - plane.point) * plane.normal;
   }
 }
@@ -101,21 +138,24 @@ void contact_forces(const Model& model, const ContactModel& contacts, Data& data
     const ContactSphere& sphere = contacts.spheres[pair.sphere];
     const ContactPlane& plane = contacts.planes[pair.plane];
     const ContactLaw& law = pair.law;
-    const Vec3& n = plane.normal;
-    const Vec3 p = contact_point(data, sphere, plane);
-    const Vec3 v = point_velocity(data, sphere.body, p);
-    const Vec3 a = Eigen::Map<const Vec3>(anchors + 3 * i);
+    // World quantities; the anchor and its rate live in the plane's frame.
+    const Transform frame = plane_frame(model, data, plane);
+    const Vec3 n = frame.R * plane.normal;
+    const Vec3 p = contact_point(data, sphere, n);
+    const Vec3 v = point_velocity(data, sphere.body, p) - plane_frame_velocity(data, plane, p);
+    const Vec3 a = frame.apply(Eigen::Map<const Vec3>(anchors + 3 * i));
     Eigen::Map<Vec3> a_rate(anchor_rates + 3 * i);
-    const double depth = -n.dot(p - plane.point);
+    const double depth = -n.dot(p - frame.apply(plane.point));
     const Vec3 v_t = v - n.dot(v) * n;
     const Vec3 s = (p - a) - n.dot(p - a) * n;  // tangential stretch
     const double relax = law.tangential_stiffness / law.tangential_damping;
     out.penetration[i] = depth;
+    out.point[i] = p;
     out.sliding[i] = 0;
     if (depth <= 0) {
       out.force[i].setZero();
       out.normal_force[i] = 0;
-      a_rate = v_t + relax * s;  // follow the contact point
+      a_rate = frame.R.transpose() * (v_t + relax * s);  // follow the contact point
       continue;
     }
     const double depth_rate = -n.dot(v);
@@ -134,7 +174,7 @@ void contact_forces(const Model& model, const ContactModel& contacts, Data& data
       const Vec3 s_kinetic =
           s_norm > 0 ? Vec3(s * (law.mu_kinetic * F_n / (law.tangential_stiffness * s_norm)))
                      : Vec3::Zero();
-      a_rate = v_t + relax * (s - s_kinetic);
+      a_rate = frame.R.transpose() * (v_t + relax * (s - s_kinetic));
       out.sliding[i] = 1;
     }
     const Vec3 force = F_n * n + friction;

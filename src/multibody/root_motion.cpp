@@ -13,6 +13,11 @@ void set_root_motion(Data& data, const Mat3& R, const Vec3& p, const Vec3& w, co
   data.root_acceleration << dw, a - dw.cross(p) - w.cross(v);
 }
 
+Transform vehicle_pose(const Model& model, const Data& data) {
+  const Mat3 R = data.root_pose.R * model.root_rotation.transpose();
+  return {R, data.root_pose.p - R * model.root_position};
+}
+
 VehicleMotion::VehicleMotion(const Profile& profile, const Mat3& initial_rotation,
                              const Vec3& initial_position)
     : a_(profile.times, profile.linear_acceleration),

@@ -14,6 +14,13 @@ namespace allmin {
 void set_root_motion(Data& data, const Mat3& R, const Vec3& p, const Vec3& w, const Vec3& v,
                      const Vec3& dw, const Vec3& a);
 
+// The vehicle frame of a prescribed root: the root frame without the root's placement in the
+// model (model.root_rotation, root_position), R_v = R R0^T, o_v = p - R_v p0. It moves
+// rigidly with the root and coincides with the world wherever the root is at its model
+// placement (at t = 0 for VehicleMotion), so vehicle planes and points are written in world
+// coordinates of that instant.
+Transform vehicle_pose(const Model& model, const Data& data);
+
 // Vehicle motion: the root origin's linear acceleration a(t) (world frame) and an angular
 // acceleration alpha(t) about a fixed world axis through the root origin, both
 // piecewise-linear in time and integrated exactly from the initial pose and velocities.

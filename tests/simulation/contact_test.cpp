@@ -1,6 +1,9 @@
 // Contact: a block on four contact spheres settles at the Hunt-Crossley penetration that
 // carries its weight, sticks on an incline flatter than atan(mu_s) and slides on a steeper one
-// with the kinetic friction mu_k F_n.
+// with the kinetic friction mu_k F_n; on ellipsoids it rests on their lowest points. Planes in
+// the vehicle frame of a prescribed root: a vehicle at constant velocity is indistinguishable
+// from one at rest, and a uniformly braking one from one at rest with gravity minus its
+// acceleration (the equivalence of the two is exact for a translating frame).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,6 +12,7 @@
 
 #include "contact/contact.hpp"
 #include "model/load_model.hpp"
+#include "multibody/root_motion.hpp"
 #include "simulation/simulation.hpp"
 #include "test_files.hpp"
 
@@ -122,6 +126,139 @@ TEST(Contact, SlidesWithKineticFrictionAboveTheLimit) {
   const double a = kG * (std::sin(incline) - law.mu_kinetic * std::cos(incline));
   EXPECT_NEAR(dx / (0.5 * a), 1.0, 0.01);
   for (size_t i = 0; i < 4; ++i) EXPECT_TRUE(sliding[i]);
+}
+
+TEST(Contact, EllipsoidsRestOnTheirLowestPoints) {
+  ContactLaw law;
+  law.dissipation = 3;
+  const Model model = block_model(0);
+  ContactModel contacts = floor_contacts(law);
+  // Each corner an ellipsoid, its axes rotated in the body (roll 0.5, pitch -0.3 rad) and
+  // mirrored with the corner (S Q S, S = diag(sign x, sign y, 1)), so that the lowest points,
+  // off-centre below each ellipsoid, still form a rectangle centred under the COM: equal loads.
+  const Vec3 radii(0.02, 0.008, 0.012);
+  const Mat3 Q = (Eigen::AngleAxisd(-0.3, Vec3::UnitY()) * Eigen::AngleAxisd(0.5, Vec3::UnitX()))
+                     .toRotationMatrix();
+  for (ContactSphere& e : contacts.spheres) {
+    const Mat3 S = Vec3(e.center.x() > 0 ? 1 : -1, e.center.y() > 0 ? 1 : -1, 1).asDiagonal();
+    e.radius = 0;
+    e.radii = radii;
+    e.rotation = S * Q * S;
+  }
+  // The ellipsoid's depth below its centre, min over its surface of z, by brute force over
+  // a fine grid of directions (spacing 1e-3 rad: error ~ 0.02 m x 1e-6 / 2).
+  double depth_below_center = 0;
+  for (int i = 0; i <= 3142; ++i) {
+    for (int j = 0; j < 6284; ++j) {
+      const double th = i * 1e-3, ph = j * 1e-3;
+      const Vec3 u(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th));
+      depth_below_center = std::max(depth_below_center, -(Q * radii.cwiseProduct(u)).z());
+    }
+  }
+  IntegratorSettings s;
+  s.rtol = s.atol = 1e-9;
+  Simulation sim(model, s, {}, contacts);
+  VecX q = VecX::Zero(model.nq);
+  q[2] = kHalfHeight + depth_below_center;  // just touching
+  q[3] = 1;
+  sim.reset(0, sim.rest_state(q, 0.0));
+  sim.advance_to(2.0);
+  const double expected = weight_penetration(law, kG);
+  for (size_t i = 0; i < 4; ++i) {
+    EXPECT_NEAR(sim.contact_data().penetration[i], expected, 1e-8);
+    EXPECT_NEAR(sim.contact_data().point[i].z(), -expected, 1e-8);
+  }
+  EXPECT_NEAR(sim.state()[2], kHalfHeight + depth_below_center - expected, 1e-7);
+}
+
+// A 1.2 m leg hinged (about y) to a vehicle whose motion is prescribed; its tip sphere leans
+// on the floor at 0.6 rad from the vertical, held there by friction.
+constexpr double kLeg = 1.2, kTip = 0.02, kLean = 0.6;
+
+Model leg_model(const Vec3& gravity) {
+  std::ostringstream y;
+  y.precision(17);
+  y << "format: allmin-model/1\nname: leg\n"
+       "units: {length: m, mass: kg, time: s, force: N, angle: rad}\n"
+    << "gravity: [" << gravity.x() << ", " << gravity.y() << ", " << gravity.z() << "]\n"
+    << "root: {body: cart, mode: prescribed, position: [0, 0, 1]}\n"
+       "limit_laws:\n  range_of_motion: {k: 100, d: 0.001, thresholds: range}\n"
+       "bodies:\n"
+       "  - name: cart\n    mass: 10\n"
+       "    geometry: {type: elliptic_cylinder, r_x: 0.1, r_y: 0.1, h_z: 0.1}\n"
+       "    com: [0, 0, 0]\n"
+       "  - name: leg\n    mass: 3\n"
+       "    geometry: {type: elliptic_cylinder, r_x: 0.02, r_y: 0.02, h_z: "
+    << kLeg << "}\n    d1: " << kLeg / 2 << "\n    d2: " << kLeg / 2
+    << "\njoints:\n  - name: hinge\n    type: revolute\n    parent: cart\n    child: leg\n"
+       "    location: [0, 0, 0]\n    dofs:\n      - {name: swing, axis: [0, 1, 0], range: [-3, "
+       "3]}\n";
+  return load_model(test::write_temp("leg.yaml", y.str()));
+}
+
+// The swing angle over 0.4 s (every 10 ms) with the floor in `frame` and the vehicle moving
+// at initial velocity v0 with constant acceleration a.
+std::vector<double> leg_swing(const Model& model, PlaneFrame frame, const Vec3& v0, const Vec3& a) {
+  ContactModel c;
+  const double floor_z = 1 - kLeg * std::cos(kLean) - kTip + 0.001;  // the tip 1 mm in
+  c.planes.push_back({"floor", Vec3(0, 0, floor_z), Vec3::UnitZ(), frame});
+  c.spheres.push_back({"tip", 1, Vec3(0, 0, -kLeg), kTip});
+  ContactLaw law;
+  law.dissipation = 2;
+  c.pairs.push_back({0, 0, law});
+  VehicleMotion::Profile profile;
+  profile.linear_acceleration = {a};
+  profile.initial_velocity = v0;
+  const VehicleMotion vehicle(profile, model.root_rotation, model.root_position);
+  RhsOptions options;
+  options.root_motion = &vehicle;
+  IntegratorSettings s;
+  s.rtol = 1e-10;
+  s.atol = 1e-12;
+  Simulation sim(model, s, options, c);
+  VecX q(1);
+  q << kLean;
+  sim.reset(0, sim.rest_state(q, 0.0));
+  std::vector<double> swing;
+  for (int k = 1; k <= 40; ++k) swing.push_back(sim.advance_to(0.01 * k)[0]);
+  return swing;
+}
+
+double max_difference(const std::vector<double>& a, const std::vector<double>& b) {
+  double out = 0;
+  for (size_t i = 0; i < a.size(); ++i) out = std::max(out, std::fabs(a[i] - b[i]));
+  return out;
+}
+
+TEST(Contact, VehiclePlanesMoveWithTheVehicle) {
+  const Model model = leg_model(Vec3(0, 0, -kG));
+  const std::vector<double> at_rest =
+      leg_swing(model, PlaneFrame::world, Vec3::Zero(), Vec3::Zero());
+  // The leg moves: it slides down (tip friction at its limit) or settles, not a no-op.
+  EXPECT_GT(std::fabs(at_rest.back() - kLean), 1e-4);
+  // 5 m/s forward with the floor in the vehicle: the same motion (integrator error only,
+  // rtol 1e-10 over 0.4 s: well below 1e-7 rad).
+  const std::vector<double> cruising =
+      leg_swing(model, PlaneFrame::vehicle, Vec3(5, 0, 0), Vec3::Zero());
+  EXPECT_LT(max_difference(cruising, at_rest), 1e-7);
+  // Control: the same cruise over a world floor drags the tip over the ground (a difference
+  // of 1e3 x the tolerance above shows that the test can tell the frames apart).
+  const std::vector<double> dragged =
+      leg_swing(model, PlaneFrame::world, Vec3(5, 0, 0), Vec3::Zero());
+  EXPECT_GT(max_difference(dragged, at_rest), 1e-4);
+}
+
+TEST(Contact, BrakingVehicleEqualsTiltedGravity) {
+  const Vec3 braking(-3, 0, 0);
+  const std::vector<double> braked =
+      leg_swing(leg_model(Vec3(0, 0, -kG)), PlaneFrame::vehicle, Vec3(10, 0, 0), braking);
+  // At rest, with the inertial acceleration -a added to gravity.
+  const std::vector<double> tilted = leg_swing(leg_model(Vec3(0, 0, -kG) - braking),
+                                               PlaneFrame::world, Vec3::Zero(), Vec3::Zero());
+  EXPECT_LT(max_difference(braked, tilted), 1e-7);
+  const std::vector<double> unbraked =
+      leg_swing(leg_model(Vec3(0, 0, -kG)), PlaneFrame::vehicle, Vec3(10, 0, 0), Vec3::Zero());
+  EXPECT_GT(max_difference(braked, unbraked), 1e-3);  // braking matters
 }
 
 }  // namespace
