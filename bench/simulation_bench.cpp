@@ -42,7 +42,7 @@ void BM_FullRhs(benchmark::State& state) {
   VecX ydot(StateLayout(model).size);
   size_t i = 0;
   for (auto _ : state) {
-    evaluate_rhs(model, data, {}, ys[i].data(), ydot.data());
+    evaluate_rhs(model, data, {}, 0, ys[i].data(), ydot.data());
     benchmark::DoNotOptimize(ydot.data());
     i = (i + 1) % ys.size();
   }
@@ -73,7 +73,8 @@ void BM_ArmFlexion(benchmark::State& state) {
   s.rtol = s.atol = tol;
   Integrator integrator(
       layout.size,
-      [&](double, const double* y, double* ydot) { evaluate_rhs(model, data, {}, y, ydot); }, s);
+      [&](double t, const double* y, double* ydot) { evaluate_rhs(model, data, {}, t, y, ydot); },
+      s);
   VecX y(layout.size);
   long rhs = 0;
   for (auto _ : state) {

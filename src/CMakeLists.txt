@@ -21,6 +21,7 @@ add_library(allmin_lib
   muscles/muscle_forces.cpp
   muscles/equilibrium.cpp
   contact/contact.cpp
+  loads/prescribed_loads.cpp
   simulation/rhs.cpp
   simulation/integrator.cpp
   simulation/simulation.cpp

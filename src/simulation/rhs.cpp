@@ -4,7 +4,9 @@
 
 #include "contact/contact.hpp"
 #include "joint_limits/joint_limits.hpp"
+#include "loads/prescribed_loads.hpp"
 #include "multibody/dynamics.hpp"
+#include "multibody/root_motion.hpp"
 #include "muscles/muscle_forces.hpp"
 #include "muscles/muscle_path.hpp"
 
@@ -17,13 +19,14 @@ StateLayout state_layout(const Model& model, const RhsOptions& options) {
   return StateLayout(model, options.contacts ? options.contacts->nstate() : 0);
 }
 
-void evaluate_rhs(const Model& model, Data& data, const RhsOptions& options, const double* y,
-                  double* ydot) {
+void evaluate_rhs(const Model& model, Data& data, const RhsOptions& options, double t,
+                  const double* y, double* ydot) {
   const StateLayout layout = state_layout(model, options);
   const ConstMap q(y + layout.q, model.nq), qd(y + layout.qd, model.nv);
   const int nm = model.nmuscle();
 
-  // Kinematics.
+  // Kinematics (of the moving root frame first, where prescribed).
+  if (options.root_motion) options.root_motion->apply(t, data);
   kinematics_position(model, data, q);
   kinematics_velocity(model, data, qd);
 
@@ -53,6 +56,7 @@ void evaluate_rhs(const Model& model, Data& data, const RhsOptions& options, con
 
   // External loads, then contact (the anchors' rates come with it).
   data.body_applied_wrench = data.body_external_wrench;
+  if (options.loads) apply_prescribed_loads(model, data, *options.loads, t);
   if (options.contacts) {
     contact_forces(model, *options.contacts, data, *options.contact_data, y + layout.contact,
                    ydot + layout.contact);

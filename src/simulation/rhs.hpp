@@ -1,12 +1,14 @@
 // The right-hand side dy/dt = f(t, y) of the whole model (seed eqs. 1-9), through the named
 // stages: kinematics -> muscle paths & moment arms -> muscles & activation -> joint limits ->
-// dynamics. Inputs besides y: the stimulation u in data.muscle_excitation, external loads in
-// data.body_external_wrench (set by the caller; contact forces are added to them into
-// data.body_applied_wrench), and for a prescribed root its motion in data.root_*. One
-// evaluation, no allocation.
+// dynamics. Inputs besides (t, y): the stimulation u in data.muscle_excitation, external loads in
+// data.body_external_wrench (set by the caller; prescribed loads and contact forces are added
+// to them into data.body_applied_wrench), and for a prescribed root its motion, either from
+// options.root_motion at t or as the caller left it in data.root_*. One evaluation, no
+// allocation.
 #pragma once
 
 #include <Eigen/Core>
+#include <vector>
 
 #include "model/data.hpp"
 #include "simulation/state.hpp"
@@ -15,6 +17,8 @@ namespace allmin {
 
 struct ContactModel;
 struct ContactData;
+struct PrescribedLoad;
+class VehicleMotion;
 
 struct RhsOptions {
   bool muscles = true;       // muscle forces act (their states evolve either way)
@@ -23,6 +27,9 @@ struct RhsOptions {
   // pair, and the pair forces are written to *contact_data. Both or neither.
   const ContactModel* contacts = nullptr;
   ContactData* contact_data = nullptr;
+  // A prescribed root's motion (sets data.root_* at t), and prescribed loads on bodies.
+  const VehicleMotion* root_motion = nullptr;
+  const std::vector<PrescribedLoad>* loads = nullptr;
 };
 
 // The state layout for a model with these options (contact anchors at the end).
@@ -30,7 +37,7 @@ StateLayout state_layout(const Model& model, const RhsOptions& options);
 
 // Evaluates ydot = f(t, y). y and ydot have state_layout(model, options).size entries. Leaves every
 // stage's results for state y in `data` (muscle forces, joint-limit forces, accelerations).
-void evaluate_rhs(const Model& model, Data& data, const RhsOptions& options, const double* y,
-                  double* ydot);
+void evaluate_rhs(const Model& model, Data& data, const RhsOptions& options, double t,
+                  const double* y, double* ydot);
 
 }  // namespace allmin

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "multibody/kinematics.hpp"
+#include "multibody/root_motion.hpp"
 #include "muscles/muscle_path.hpp"
 
 namespace allmin {
@@ -37,7 +38,7 @@ Simulation::Simulation(const Model& model, const IntegratorSettings& settings,
           layout_.size,
           [this](double t, const double* y, double* ydot) {
             if (schedule_) schedule_(t, data_.muscle_excitation);
-            evaluate_rhs(model_, data_, options_, y, ydot);
+            evaluate_rhs(model_, data_, options_, t, y, ydot);
           },
           settings, [this](int i) { return state_name(model_, i); }),
       y_(Eigen::VectorXd::Zero(layout_.size)),
@@ -52,6 +53,7 @@ Eigen::VectorXd Simulation::rest_state(const Eigen::Ref<const Eigen::VectorXd>& 
   Eigen::VectorXd y = Eigen::VectorXd::Zero(layout_.size);
   y.head(model_.nq) = q;
   Data data(model_);
+  if (options_.root_motion) options_.root_motion->apply(0, data);
   kinematics_position(model_, data, q);
   muscle_paths(model_, data);
   if (statuses) statuses->clear();
@@ -82,7 +84,7 @@ void Simulation::reset(double t0, const Eigen::Ref<const Eigen::VectorXd>& y0) {
   integrator_.reset(t0, y_);
   started_ = true;
   if (schedule_) schedule_(t0, data_.muscle_excitation);
-  evaluate_rhs(model_, data_, options_, y_.data(), scratch_.data());  // stage results at y0
+  evaluate_rhs(model_, data_, options_, t0, y_.data(), scratch_.data());  // stage results at y0
 }
 
 const Eigen::VectorXd& Simulation::step(double dt) {
@@ -103,7 +105,7 @@ const Eigen::VectorXd& Simulation::advance_to(double t) {
   // The integrator's last evaluation may lie past t; evaluate once at (t, y) so that data()
   // and contact_data() describe the returned state.
   if (schedule_) schedule_(t, data_.muscle_excitation);
-  evaluate_rhs(model_, data_, options_, y_.data(), scratch_.data());
+  evaluate_rhs(model_, data_, options_, t, y_.data(), scratch_.data());
   return y_;
 }
 

@@ -19,13 +19,14 @@ class Simulation {
  public:
   // `model` must outlive the simulation. The stimulation starts at 0 for every muscle.
   // `contacts` (copied) adds contact pairs; options.contacts / contact_data are set from it.
+  // options.root_motion and options.loads, if set, must outlive the simulation.
   explicit Simulation(const Model& model, const IntegratorSettings& settings = {},
                       const RhsOptions& options = {}, const ContactModel& contacts = {});
 
   // A state at rest: posture q (nq entries), zero velocities, every muscle at calcium level
   // gamma with its static-equilibrium CE length (equilibrium_lce_for_calcium), contact
-  // anchors at the contact points. `statuses`, if given, receives each muscle's equilibrium
-  // status.
+  // anchors at the contact points (a prescribed root at its pose at t = 0). `statuses`, if given,
+  // receives each muscle's equilibrium status.
   Eigen::VectorXd rest_state(const Eigen::Ref<const Eigen::VectorXd>& q, double gamma,
                              std::vector<EquilibriumStatus>* statuses = nullptr) const;
 

@@ -150,7 +150,9 @@ TEST(Integrator, StaticEquilibriumStaysPut) {
   s.rtol = s.atol = 1e-10;
   Integrator integrator(
       layout.size,
-      [&](double, const double* y, double* ydot) { evaluate_rhs(model, data, options, y, ydot); },
+      [&](double t, const double* y, double* ydot) {
+        evaluate_rhs(model, data, options, t, y, ydot);
+      },
       s, [&](int i) { return state_name(model, i); });
   integrator.reset(0, y0);
   VecX y(layout.size);
@@ -187,8 +189,8 @@ TEST(Integrator, ArmFlexionImplicitAndExplicitAgree) {
     s.atol = tol;
     Integrator integrator(
         layout.size,
-        [&](double, const double* y, double* ydot) { evaluate_rhs(model, data, {}, y, ydot); }, s,
-        [&](int i) { return state_name(model, i); });
+        [&](double t, const double* y, double* ydot) { evaluate_rhs(model, data, {}, t, y, ydot); },
+        s, [&](int i) { return state_name(model, i); });
     integrator.reset(0, y0);
     VecX y(layout.size);
     std::vector<VecX> q;

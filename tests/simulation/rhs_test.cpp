@@ -2,11 +2,14 @@
 // position derivatives against the kinematics.
 #include <gtest/gtest.h>
 
+#include <Eigen/Dense>
 #include <random>
 
 #include "joint_limits/joint_limits.hpp"
+#include "loads/prescribed_loads.hpp"
 #include "model/load_model.hpp"
 #include "multibody/dynamics.hpp"
+#include "multibody/kinematics.hpp"
 #include "muscles/activation.hpp"
 #include "muscles/muscle_path.hpp"
 #include "random_models.hpp"
@@ -39,7 +42,7 @@ TEST(Rhs, EqualsTheStagesCalledOneByOne) {
     const VecX y = random_y(model, rng);
     for (int m = 0; m < model.nmuscle(); ++m) data.muscle_excitation[m] = 0.03 * m;
     VecX ydot(layout.size);
-    evaluate_rhs(model, data, {}, y.data(), ydot.data());
+    evaluate_rhs(model, data, {}, 0, y.data(), ydot.data());
 
     const VecX q = y.segment(layout.q, model.nq), qd = y.segment(layout.qd, model.nv);
     kinematics_position(model, check, q);
@@ -79,7 +82,7 @@ TEST(Rhs, FreeRootPositionDerivativesFollowTheKinematics) {
   for (int i = 0; i < 10; ++i) {
     const VecX y = random_y(model, rng);
     VecX ydot(layout.size);
-    evaluate_rhs(model, data, {}, y.data(), ydot.data());
+    evaluate_rhs(model, data, {}, 0, y.data(), ydot.data());
     // Origin of the root body: its world velocity from the kinematics.
     const Vec3 origin = data.body_pose[model.root_body].p;
     const Vec3 v = point_velocity(data, model.root_body, origin);
@@ -107,6 +110,46 @@ TEST(StateNames, NameEveryState) {
   EXPECT_EQ(state_name(model, layout.qd + 6), "qd/elbow_r_flex_ext");
   EXPECT_EQ(state_name(model, layout.lce), "lce/EF_r");
   EXPECT_EQ(state_name(model, layout.size - 1), "gamma/" + model.muscle_names.back());
+}
+
+// A prescribed load (force at a body point, in the body frame, and a torque, both piecewise
+// linear in time) changes the accelerations by M^-1 (J_p^T R f + J_w^T R tau), with the point
+// and body Jacobians of the kinematics (independent of the load code's spatial algebra).
+TEST(Rhs, PrescribedLoadsActThroughTheirJacobians) {
+  const Model model = load_model(bundled_model_path());
+  const StateLayout layout(model);
+  std::mt19937 rng(5);
+  const VecX y = random_y(model, rng);
+  const int body = model.body_id("forearm_r");
+  PrescribedLoad load;
+  load.body = body;
+  load.point = Vec3(0.01, -0.02, -0.2);
+  load.frame = Frame::body;
+  load.force = PiecewiseLinear<Vec3>({0.0, 0.1}, {Vec3(0, 0, 0), Vec3(20, -10, 40)});
+  load.torque = PiecewiseLinear<Vec3>({0.0, 0.1}, {Vec3(0, 0, 0), Vec3(1, 2, -3)});
+  const std::vector<PrescribedLoad> loads{load};
+  const double t = 0.025;  // a quarter of the way up the ramps
+  RhsOptions with_loads;
+  with_loads.loads = &loads;
+  Data data(model);
+  VecX plain(layout.size), loaded(layout.size);
+  evaluate_rhs(model, data, {}, t, y.data(), plain.data());
+  evaluate_rhs(model, data, with_loads, t, y.data(), loaded.data());
+
+  Data check(model);
+  const VecX q = y.segment(layout.q, model.nq);
+  const MatX M = mass_matrix(model, check, q);  // also the kinematics
+  MatX Jp(3, model.nv), Jb(6, model.nv);
+  point_jacobian(model, check, body, load.point, Jp);
+  body_jacobian(model, check, body, Jb);
+  const Mat3& R = check.body_pose[body].R;
+  const VecX generalized = Jp.transpose() * (R * Vec3(5, -2.5, 10)) +
+                           Jb.topRows<3>().transpose() * (R * Vec3(0.25, 0.5, -0.75));
+  const VecX expected = M.ldlt().solve(generalized);
+  const VecX change = loaded.segment(layout.qd, model.nv) - plain.segment(layout.qd, model.nv);
+  // Round-off of two accelerations of magnitude ~1e3 rad/s^2 (random states) and of M^-1.
+  EXPECT_LT((change - expected).norm(), 1e-8 * (1 + expected.norm()));
+  EXPECT_GT(expected.norm(), 1.0);  // the load is felt
 }
 
 }  // namespace
