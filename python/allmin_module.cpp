@@ -18,6 +18,8 @@
 #include "muscles/equilibrium.hpp"
 #include "muscles/mtu.hpp"
 #include "muscles/muscle_path.hpp"
+#include "scenario/run.hpp"
+#include "scenario/scenario.hpp"
 #include "simulation/simulation.hpp"
 
 namespace py = pybind11;
@@ -233,8 +235,8 @@ void compute_paths(const Model& s, allmin::Data& d, const Array& q) {
 }
 
 // Contacts from Python: {"planes": [{"name", "point", "normal"}], "spheres": [{"name",
-// "body", "center", "radius"}], "pairs": [{"sphere", "plane", law fields...}]} with names
-// resolved here; values are checked by validate_contacts.
+// "body", "center", "radius" or "radii" (+ "rpy", deg)}], "pairs": [{"sphere", "plane", law
+// fields...}]} with names resolved here; values are checked by validate_contacts.
 allmin::Vec3 vec3_arg(const py::handle& value, const std::string& where) {
   const auto a = py::cast<Array>(value);
   if (a.ndim() != 1 || a.shape(0) != 3) throw py::value_error(where + " must have 3 entries");
@@ -244,7 +246,8 @@ allmin::Vec3 vec3_arg(const py::handle& value, const std::string& where) {
 allmin::ContactModel contacts_arg(const Model& model, const py::dict& spec) {
   static const std::set<std::string> top = {"planes", "spheres", "pairs"};
   static const std::set<std::string> plane_keys = {"name", "point", "normal"};
-  static const std::set<std::string> sphere_keys = {"name", "body", "center", "radius"};
+  static const std::set<std::string> sphere_keys = {"name",   "body",  "center",
+                                                    "radius", "radii", "rpy"};
   static const std::set<std::string> pair_keys = {"sphere",
                                                   "plane",
                                                   "stiffness",
@@ -293,7 +296,20 @@ allmin::ContactModel contacts_arg(const Model& model, const py::dict& spec) {
     sp.body = model.body_id(body);
     if (sp.body < 0) throw py::value_error(where + ".body: no body named '" + body + "'");
     sp.center = vec3_arg(required(d, "center", where), where + ".center");
-    sp.radius = py::cast<double>(required(d, "radius", where));
+    if (d.contains("radii")) {  // an ellipsoid: semi-axes, axes rotated by rpy [deg]
+      if (d.contains("radius")) throw py::value_error(where + ": give either radius or radii");
+      sp.radii = vec3_arg(d["radii"], where + ".radii");
+      if (d.contains("rpy")) {
+        const allmin::Vec3 rpy = vec3_arg(d["rpy"], where + ".rpy") * (M_PI / 180);
+        sp.rotation = (Eigen::AngleAxisd(rpy.z(), allmin::Vec3::UnitZ()) *
+                       Eigen::AngleAxisd(rpy.y(), allmin::Vec3::UnitY()) *
+                       Eigen::AngleAxisd(rpy.x(), allmin::Vec3::UnitX()))
+                          .toRotationMatrix();
+      }
+    } else {
+      if (d.contains("rpy")) throw py::value_error(where + ".rpy: only for an ellipsoid (radii)");
+      sp.radius = py::cast<double>(required(d, "radius", where));
+    }
     if (!spheres.emplace(sp.name, static_cast<int>(c.spheres.size())).second)
       throw py::value_error(where + ": duplicate sphere name '" + sp.name + "'");
     c.spheres.push_back(sp);
@@ -334,6 +350,57 @@ allmin::ContactModel contacts_arg(const Model& model, const py::dict& spec) {
 
 }  // namespace
 
+// allmin.simulate(scenario, out_dir=None): one scenario run, its output columns as arrays.
+py::dict simulate_scenario(const std::string& file, std::optional<std::string> out_dir) {
+  const allmin::LoadedScenario loaded = allmin::load_scenario(file);
+  allmin::RunTable table;
+  allmin::RunSummary summary;
+  {
+    py::gil_scoped_release release;  // the run calls no Python
+    summary =
+        allmin::run_scenario(loaded.model, loaded.scenario, out_dir.value_or(""), nullptr, &table);
+  }
+  const auto columns = [](const std::vector<std::string>& names,
+                          const std::vector<double>& values) {
+    py::dict out;
+    const size_t ncol = names.size(), nrow = ncol ? values.size() / ncol : 0;
+    for (size_t c = 0; c < ncol; ++c) {
+      py::array_t<double> column(static_cast<py::ssize_t>(nrow));
+      auto view = column.mutable_unchecked<1>();
+      for (size_t r = 0; r < nrow; ++r) view(static_cast<py::ssize_t>(r)) = values[r * ncol + c];
+      out[py::str(names[c])] = column;
+    }
+    return out;
+  };
+  py::dict result = columns(table.columns, table.values);
+  if (!table.path_columns.empty()) result["paths"] = columns(table.path_columns, table.path_values);
+  py::dict s;
+  s["complete"] = summary.complete;
+  s["error"] = summary.error;
+  s["simulated_time"] = summary.simulated_time;
+  s["wall_time"] = summary.wall_time;
+  s["real_time_factor"] = summary.real_time_factor;
+  s["steps"] = summary.steps;
+  s["rhs_evaluations"] = summary.rhs_evaluations;
+  s["rows"] = summary.rows;
+  s["peak_muscle_force"] = py::make_tuple(summary.peak_muscle, summary.peak_muscle_force);
+  s["peak_contact_force"] = py::make_tuple(summary.peak_contact, summary.peak_contact_force);
+  py::dict points;
+  for (const allmin::PointExcursion& e : summary.excursions) {
+    py::dict p;
+    p["frame"] = summary.point_frame;
+    p["min_displacement"] =
+        std::vector<double>(e.min_displacement.data(), e.min_displacement.data() + 3);
+    p["max_displacement"] =
+        std::vector<double>(e.max_displacement.data(), e.max_displacement.data() + 3);
+    p["max_distance"] = e.max_distance;
+    points[py::str(e.name)] = p;
+  }
+  s["points"] = points;
+  result["summary"] = s;
+  return result;
+}
+
 PYBIND11_MODULE(_allmin, m) {
   m.doc() = "allmin: the allmin musculoskeletal model (C++ core)";
   m.attr("__version__") = "0.1.0";
@@ -355,6 +422,16 @@ PYBIND11_MODULE(_allmin, m) {
 
   m.def("bundled_model_path", &allmin::bundled_model_path,
         "Path of the bundled allmin model file (models/allmin.yaml).");
+
+  m.def("simulate", &simulate_scenario, py::arg("scenario"), py::arg("out_dir") = py::none(),
+        "Runs a scenario file (allmin-scenario/1, docs/scenario-format.md) as `allmin simulate` "
+        "does. Returns a dict: every results column by name ('time', 'q/<dof>', 'a/<muscle>', "
+        "...; numpy arrays, one entry per output time), 'paths' (a dict of the path-point "
+        "columns, when the scenario asks for them) and 'summary' (complete, error, "
+        "simulated_time, wall_time, real_time_factor, steps, rhs_evaluations, rows, peaks, "
+        "points). With out_dir it also writes the results folder there. A failed integration "
+        "is not raised: summary['complete'] is False and summary['error'] says why; a bad "
+        "scenario raises ModelError.");
 
   // A failed integration (non-finite state, solver error); its message names time and state.
   static py::exception<allmin::IntegrationError> integration_error(m, "IntegrationError",

@@ -10,9 +10,12 @@ the muscle lengthens as q grows, and its generalized force is -dL/dq F),
 
 Stepping a simulation: ``sim = allmin.Simulation(model)``, ``sim.reset(sim.rest_state())``,
 ``sim.set_excitation("EF_r", 1.0)``, ``y = sim.step(0.01)`` (docs/simulation.md).
+
+A scenario file: ``r = allmin.simulate("scenarios/braking.yaml")``, then ``r["time"]``,
+``r["q/lumbar_flex_ext"]``, ``r["summary"]["points"]["head"]``.
 """
 from ._allmin import (IntegrationError, Model, ModelError, Simulation, bundled_model_path,
-                      mtu_eval, __version__)
+                      mtu_eval, simulate, __version__)
 
 __all__ = ["IntegrationError", "Model", "ModelError", "Simulation", "bundled_model_path",
-           "mtu_eval", "__version__"]
+           "mtu_eval", "simulate", "__version__"]

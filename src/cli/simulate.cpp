@@ -26,8 +26,18 @@ int run_simulate(const SimulateOptions& options) {
             << "  simulated " << s.simulated_time << " s in " << s.wall_time
             << " s wall: " << s.real_time_factor << "x real time; " << s.steps << " steps, "
             << s.rhs_evaluations << " right-hand sides\n"
-            << "  peak muscle force " << s.peak_muscle_force << " N (" << s.peak_muscle << ")\n"
-            << "  results: " << out << "/results.csv (" << s.rows << " rows), " << out
+            << "  peak muscle force " << s.peak_muscle_force << " N (" << s.peak_muscle << ")\n";
+  if (!s.peak_contact.empty()) {
+    std::cout << "  peak contact force " << s.peak_contact_force << " N (" << s.peak_contact
+              << ")\n";
+  }
+  for (const PointExcursion& e : s.excursions) {
+    std::cout << "  point " << e.name << " (" << s.point_frame << " frame): displacement x "
+              << e.min_displacement.x() << " .. " << e.max_displacement.x() << " m, z "
+              << e.min_displacement.z() << " .. " << e.max_displacement.z()
+              << " m; largest distance " << e.max_distance << " m\n";
+  }
+  std::cout << "  results: " << out << "/results.csv (" << s.rows << " rows), " << out
             << "/summary.json\n";
   if (!s.complete) {
     std::cerr << "allmin: error: " << options.scenario << ": the simulation stopped " << s.error

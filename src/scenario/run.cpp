@@ -1,14 +1,18 @@
 #include "scenario/run.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <stdexcept>
 
 #include "multibody/dynamics.hpp"
+#include "multibody/root_motion.hpp"
+#include "muscles/muscle_path.hpp"
 #include "simulation/simulation.hpp"
 
 namespace allmin {
@@ -45,20 +49,44 @@ void write_opensim_states(const Model& model, const fs::path& file, const std::v
   }
 }
 
+// The progress bar on a terminal: [#####.....]  45 %  0.225 / 0.500 s.
+void show_progress(std::ostream& out, double t, double duration) {
+  constexpr int kWidth = 30;
+  const double fraction = std::clamp(t / duration, 0.0, 1.0);
+  const int filled = static_cast<int>(fraction * kWidth + 0.5);
+  out << "\r[" << std::string(filled, '#') << std::string(kWidth - filled, '.') << "] "
+      << std::setw(3) << static_cast<int>(fraction * 100 + 0.5) << " %  " << std::fixed
+      << std::setprecision(3) << t << " / " << duration << " s" << std::defaultfloat << std::flush;
+}
+
 }  // namespace
 
 RunSummary run_scenario(const Model& model, const Scenario& scenario, const std::string& out_dir,
-                        std::ostream* progress) {
-  std::error_code ec;
-  fs::create_directories(out_dir, ec);
-  if (ec) throw std::runtime_error(out_dir + ": cannot create the results folder: " + ec.message());
-  std::ofstream csv(fs::path(out_dir) / "results.csv");
-  if (!csv) throw std::runtime_error(out_dir + "/results.csv: cannot write");
-  csv << std::setprecision(12);
+                        std::ostream* progress, RunTable* table) {
+  const bool files = !out_dir.empty();
+  std::ofstream csv, paths_csv;
+  if (files) {
+    std::error_code ec;
+    fs::create_directories(out_dir, ec);
+    if (ec) {
+      throw std::runtime_error(out_dir + ": cannot create the results folder: " + ec.message());
+    }
+    csv.open(fs::path(out_dir) / "results.csv");
+    if (!csv) throw std::runtime_error(out_dir + "/results.csv: cannot write");
+    csv << std::setprecision(12);
+    if (scenario.write_paths) {
+      paths_csv.open(fs::path(out_dir) / "paths.csv");
+      if (!paths_csv) throw std::runtime_error(out_dir + "/paths.csv: cannot write");
+      paths_csv << std::setprecision(9);
+    }
+  }
 
+  const VehicleMotion vehicle(scenario.vehicle_motion, model.root_rotation, model.root_position);
   RhsOptions options;
   options.muscles = scenario.muscles;
   options.joint_limits = scenario.joint_limits;
+  if (scenario.root_motion) options.root_motion = &vehicle;
+  if (!scenario.loads.empty()) options.loads = &scenario.loads;
   Simulation sim(model, scenario.integrator, options, scenario.contacts);
   sim.set_stimulation_schedule([&scenario](double t, Eigen::VectorXd& u) {
     for (size_t m = 0; m < scenario.stimulation.size(); ++m)
@@ -75,44 +103,123 @@ RunSummary run_scenario(const Model& model, const Scenario& scenario, const std:
   }
   const StateLayout& layout = sim.layout();
   const int npair = static_cast<int>(scenario.contacts.pairs.size());
+  const bool vehicle_frame = model.root_mode == RootMode::prescribed;
 
-  // Header.
-  csv << "time";
-  for (int i = 0; i < model.nq; ++i) csv << "," << state_name(model, layout.q + i);
-  for (int d = 0; d < model.nv; ++d) csv << ",qd/" << model.dof_names[d];
+  // Columns.
+  std::vector<std::string> columns{"time"};
+  for (int i = 0; i < model.nq; ++i) columns.push_back(state_name(model, layout.q + i));
+  for (int d = 0; d < model.nv; ++d) columns.push_back("qd/" + model.dof_names[d]);
   for (const char* prefix : {"a/", "gamma/", "lce/", "f/"})
-    for (const auto& name : model.muscle_names) csv << "," << prefix << name;
+    for (const auto& name : model.muscle_names) columns.push_back(prefix + name);
   for (int i = 0; i < npair; ++i)
-    for (const char* c : {"fx", "fy", "fz", "fn"})
-      csv << ",contact/" << pair_name(scenario.contacts, i) << "/" << c;
-  csv << ",energy/kinetic,energy/potential\n";
+    for (const char* c : {"/fx", "/fy", "/fz", "/fn"})
+      columns.push_back("contact/" + pair_name(scenario.contacts, i) + c);
+  for (const TrackedPoint& p : scenario.points)
+    for (const char* c : {".x", ".y", ".z"}) columns.push_back("point/" + p.name + c);
+  columns.push_back("energy/kinetic");
+  columns.push_back("energy/potential");
+  std::vector<std::string> path_columns;
+  if (scenario.write_paths) {
+    path_columns.push_back("time");
+    for (int m = 0; m < model.nmuscle(); ++m)
+      for (int k = 0; k < model.muscle_pathnum[m]; ++k)
+        for (const char* c : {".x", ".y", ".z", ".on"}) {
+          std::ostringstream name;
+          name << "path/" << model.muscle_names[m] << "/" << k << c;
+          path_columns.push_back(name.str());
+        }
+  }
+  const auto write_header = [](std::ofstream& out, const std::vector<std::string>& names) {
+    for (size_t i = 0; i < names.size(); ++i) out << (i ? "," : "") << names[i];
+    out << "\n";
+  };
+  if (files) {
+    write_header(csv, columns);
+    if (scenario.write_paths) write_header(paths_csv, path_columns);
+  }
+  if (table) {
+    table->columns = columns;
+    table->path_columns = path_columns;
+    table->values.clear();
+    table->path_values.clear();
+  }
 
-  Data energy_data(model);
+  Data output_data(model);  // energies and path points, apart from the simulation's workspace
   RunSummary summary;
+  summary.point_frame = vehicle_frame ? "vehicle" : "world";
+  for (const TrackedPoint& p : scenario.points) summary.excursions.push_back({p.name});
+  std::vector<Vec3> initial_points;
+  std::vector<double> row(columns.size()), path_row(path_columns.size());
   // The OpenSim states (written after the run, when the row count is known).
   std::vector<double> sto_rows;
-  const auto write_row = [&](double t) {
+  const auto record = [&](double t) {
     const Eigen::VectorXd& y = sim.state();
     const Data& d = sim.data();
-    csv << t;
-    for (int i = 0; i < model.nq + model.nv; ++i) csv << "," << y[i];
-    for (int m = 0; m < model.nmuscle(); ++m) csv << "," << d.muscle_activity[m];
-    for (int m = 0; m < model.nmuscle(); ++m) csv << "," << y[layout.gamma + m];
-    for (int m = 0; m < model.nmuscle(); ++m) csv << "," << y[layout.lce + m];
+    size_t c = 0;
+    row[c++] = t;
+    for (int i = 0; i < model.nq + model.nv; ++i) row[c++] = y[i];
+    for (int m = 0; m < model.nmuscle(); ++m) row[c++] = d.muscle_activity[m];
+    for (int m = 0; m < model.nmuscle(); ++m) row[c++] = y[layout.gamma + m];
+    for (int m = 0; m < model.nmuscle(); ++m) row[c++] = y[layout.lce + m];
     for (int m = 0; m < model.nmuscle(); ++m) {
-      csv << "," << d.muscle_force[m];
+      row[c++] = d.muscle_force[m];
       if (d.muscle_force[m] > summary.peak_muscle_force) {
         summary.peak_muscle_force = d.muscle_force[m];
         summary.peak_muscle = model.muscle_names[m];
       }
     }
-    const ContactData& c = sim.contact_data();
+    const ContactData& contact = sim.contact_data();
     for (int i = 0; i < npair; ++i) {
-      csv << "," << c.force[i].x() << "," << c.force[i].y() << "," << c.force[i].z() << ","
-          << c.normal_force[i];
+      for (int k = 0; k < 3; ++k) row[c++] = contact.force[i][k];
+      row[c++] = contact.normal_force[i];
+      if (contact.normal_force[i] > summary.peak_contact_force) {
+        summary.peak_contact_force = contact.normal_force[i];
+        summary.peak_contact = pair_name(scenario.contacts, i);
+      }
     }
-    const Energy e = energy(model, energy_data, y.head(model.nq), y.segment(layout.qd, model.nv));
-    csv << "," << e.kinetic << "," << e.potential << "\n";
+    for (size_t i = 0; i < scenario.points.size(); ++i) {
+      const TrackedPoint& p = scenario.points[i];
+      Vec3 x = d.body_pose[p.body].apply(p.point);
+      if (vehicle_frame) {
+        const Transform v = vehicle_pose(model, d);
+        x = v.R.transpose() * (x - v.p);
+      }
+      if (initial_points.size() <= i) initial_points.push_back(x);
+      PointExcursion& e = summary.excursions[i];
+      const Vec3 dx = x - initial_points[i];
+      e.min_displacement = e.min_displacement.cwiseMin(dx);
+      e.max_displacement = e.max_displacement.cwiseMax(dx);
+      e.max_distance = std::max(e.max_distance, dx.norm());
+      for (int k = 0; k < 3; ++k) row[c++] = x[k];
+    }
+    output_data.root_pose = d.root_pose;
+    output_data.root_velocity = d.root_velocity;
+    const Energy e = energy(model, output_data, y.head(model.nq), y.segment(layout.qd, model.nv));
+    row[c++] = e.kinetic;
+    row[c++] = e.potential;
+    if (files) {
+      for (size_t i = 0; i < row.size(); ++i) csv << (i ? "," : "") << row[i];
+      csv << "\n";
+    }
+    if (table) table->values.insert(table->values.end(), row.begin(), row.end());
+    if (scenario.write_paths) {
+      muscle_path_points(model, sim.data());
+      size_t k = 0;
+      path_row[k++] = t;
+      for (int m = 0; m < model.nmuscle(); ++m)
+        for (int j = 0; j < model.muscle_pathnum[m]; ++j) {
+          const int point = model.muscle_pathadr[m] + j;
+          for (int a = 0; a < 3; ++a) path_row[k++] = d.path_point_world[point][a];
+          path_row[k++] = d.path_point_active[point] ? 1 : 0;
+        }
+      if (files) {
+        for (size_t i = 0; i < path_row.size(); ++i) paths_csv << (i ? "," : "") << path_row[i];
+        paths_csv << "\n";
+      }
+      if (table) {
+        table->path_values.insert(table->path_values.end(), path_row.begin(), path_row.end());
+      }
+    }
     ++summary.rows;
     sto_rows.push_back(t);
     for (int dof = model.root_nv(); dof < model.nv; ++dof) {
@@ -128,16 +235,14 @@ RunSummary run_scenario(const Model& model, const Scenario& scenario, const std:
   const auto start = std::chrono::steady_clock::now();
   sim.reset(0, y0);
   const long intervals = std::lround(scenario.duration * scenario.output_rate);
-  write_row(0);
+  record(0);
   try {
     for (long k = 1; k <= intervals; ++k) {
       const double t = std::min(scenario.duration, static_cast<double>(k) / scenario.output_rate);
       sim.advance_to(t);
-      write_row(t);
-      if (progress && (k % 10 == 0 || k == intervals)) {
-        *progress << "\rsimulating " << std::fixed << std::setprecision(3) << t << " / "
-                  << scenario.duration << " s" << std::flush;
-      }
+      record(t);
+      if (progress && (k % 5 == 0 || k == intervals))
+        show_progress(*progress, t, scenario.duration);
     }
     summary.complete = true;
   } catch (const IntegrationError& e) {
@@ -151,7 +256,9 @@ RunSummary run_scenario(const Model& model, const Scenario& scenario, const std:
   const IntegratorStats stats = sim.stats();
   summary.steps = stats.steps;
   summary.rhs_evaluations = stats.rhs_evaluations;
+  if (!files) return summary;
   csv.close();
+  if (scenario.write_paths) paths_csv.close();
 
   write_opensim_states(model, fs::path(out_dir) / "states.sto", sto_rows, summary.rows);
 
@@ -168,6 +275,17 @@ RunSummary run_scenario(const Model& model, const Scenario& scenario, const std:
   j["rhs_evaluations"] = summary.rhs_evaluations;
   j["rows"] = summary.rows;
   j["peak_muscle_force"] = {{"muscle", summary.peak_muscle}, {"force", summary.peak_muscle_force}};
+  if (npair > 0) {
+    j["peak_contact_force"] = {{"pair", summary.peak_contact},
+                               {"normal_force", summary.peak_contact_force}};
+  }
+  for (const PointExcursion& e : summary.excursions) {
+    const auto vec = [](const Vec3& v) { return std::vector<double>{v.x(), v.y(), v.z()}; };
+    j["points"][e.name] = {{"frame", summary.point_frame},
+                           {"min_displacement", vec(e.min_displacement)},
+                           {"max_displacement", vec(e.max_displacement)},
+                           {"max_distance", e.max_distance}};
+  }
   std::ofstream(fs::path(out_dir) / "summary.json") << j.dump(2) << "\n";
   return summary;
 }

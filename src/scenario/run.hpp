@@ -1,33 +1,62 @@
 // Runs a scenario and writes its results folder:
 //   results.csv   time and named columns: q/<dof>, qd/<dof>, a/<muscle>, gamma/<muscle>,
 //                 lce/<muscle>, f/<muscle>, contact/<pair>/fx, fy, fz, fn (world, N),
-//                 energy/kinetic, energy/potential (J); one row per output time
+//                 point/<name>.x, .y, .z (outputs.points; the vehicle frame for a prescribed
+//                 root, else the world), energy/kinetic, energy/potential (J); one row per
+//                 output time
+//   paths.csv     (outputs.paths) time and path/<muscle>/<k>.x, .y, .z, .on: every muscle path
+//                 point k (origin first) in the world, .on = 1 where it is on the path (fixed
+//                 points always, an ellipse's rim point while it deflects the path)
 //   states.sto    the same run as an OpenSim 4 storage file (joint values and speeds, muscle
 //                 activations and fibre lengths, named as OpenSim state variables)
-//   summary.json  simulated and wall time, real-time factor, steps, right-hand sides,
-//                 rows, peak muscle force, and whether the run completed (with its error)
+//   summary.json  simulated and wall time, real-time factor, steps, right-hand sides, rows,
+//                 peak muscle and contact forces, each point's excursion, and whether the run
+//                 completed (with its error)
 // On an integration failure the rows written so far are kept, summary.json says
 // "complete": false with the message, and the returned summary carries the error.
 #pragma once
 
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "scenario/scenario.hpp"
 
 namespace allmin {
+
+// A tracked point's excursion: its displacement from the initial position, componentwise
+// extremes and the largest distance, over the output times.
+struct PointExcursion {
+  std::string name;
+  Vec3 min_displacement = Vec3::Zero(), max_displacement = Vec3::Zero();
+  double max_distance = 0;
+};
 
 struct RunSummary {
   double simulated_time = 0, wall_time = 0, real_time_factor = 0;
   long steps = 0, rhs_evaluations = 0, rows = 0;
   double peak_muscle_force = 0;
   std::string peak_muscle;
+  double peak_contact_force = 0;  // largest normal force of any pair [N]
+  std::string peak_contact;
+  std::vector<PointExcursion> excursions;  // per outputs.points entry
+  std::string point_frame;                 // "vehicle" or "world"
   bool complete = false;
   std::string error;
 };
 
-// `progress`, if given, receives a one-line progress display (carriage returns).
+// A run's output table in memory (for Python): column names and row-major values.
+struct RunTable {
+  std::vector<std::string> columns;
+  std::vector<double> values;
+  std::vector<std::string> path_columns;  // outputs.paths
+  std::vector<double> path_values;
+};
+
+// Runs `scenario`. With a non-empty `out_dir`, writes the results folder there; with `table`,
+// also keeps every output row in it. `progress`, if given, receives a one-line progress bar
+// (carriage returns).
 RunSummary run_scenario(const Model& model, const Scenario& scenario, const std::string& out_dir,
-                        std::ostream* progress = nullptr);
+                        std::ostream* progress = nullptr, RunTable* table = nullptr);
 
 }  // namespace allmin

@@ -1,12 +1,18 @@
 #include "scenario/scenario.hpp"
 
+#include <Eigen/Geometry>
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
 
 #include "model/load_model.hpp"
+#include "model/model_error.hpp"
+#include "model/parse_model.hpp"
 #include "model/yaml_reader.hpp"
 
 namespace allmin {
@@ -29,6 +35,287 @@ YAML::Node present(MapReader& map, std::string_view key) {
   return map.has(key) ? map.optional(key) : YAML::Node(YAML::NodeType::Undefined);
 }
 
+// R = Rz Ry Rx from roll, pitch, yaw [rad] (as the model file's rpy).
+Mat3 rotation_rpy(const Vec3& rpy) {
+  return (Eigen::AngleAxisd(rpy.z(), Vec3::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Vec3::UnitY()) *
+          Eigen::AngleAxisd(rpy.x(), Vec3::UnitX()))
+      .toRotationMatrix();
+}
+
+// A list of n 3-vectors, or of n numbers.
+std::vector<Vec3> vec3_list(const yaml::Reader& reader, const YAML::Node& node,
+                            const std::string& field, size_t n) {
+  reader.require_sequence(node, field);
+  if (node.size() != n) {
+    reader.fail(node, field, "needs " + std::to_string(n) + " entries (one per time)");
+  }
+  std::vector<Vec3> out;
+  for (size_t i = 0; i < n; ++i) out.push_back(reader.vec3(node[i], indexed(field, i)));
+  return out;
+}
+
+std::vector<double> number_list(const yaml::Reader& reader, const YAML::Node& node,
+                                const std::string& field, size_t n) {
+  reader.require_sequence(node, field);
+  if (node.size() != n) {
+    reader.fail(node, field, "needs " + std::to_string(n) + " entries (one per time)");
+  }
+  std::vector<double> out;
+  for (size_t i = 0; i < n; ++i) out.push_back(reader.number(node[i], indexed(field, i)));
+  return out;
+}
+
+// Strictly increasing knot times.
+std::vector<double> knot_times(const yaml::Reader& reader, const YAML::Node& node,
+                               const std::string& field) {
+  reader.require_sequence(node, field);
+  if (node.size() == 0) reader.fail(node, field, "needs at least one time");
+  std::vector<double> t;
+  for (size_t i = 0; i < node.size(); ++i) {
+    t.push_back(reader.number(node[i], indexed(field, i)));
+    if (i > 0 && !(t[i] > t[i - 1])) reader.fail(node[i], indexed(field, i), "times must increase");
+  }
+  return t;
+}
+
+// root: {mode, position, rpy, motion} overrides the model file's root.
+void read_root(const yaml::Reader& reader, const YAML::Node& node, ModelSpec& spec, Scenario& s) {
+  MapReader m(reader, node, "root", {"mode", "position", "rpy", "motion"});
+  if (const YAML::Node mode = present(m, "mode")) {
+    const std::string name = reader.choice(mode, m.field("mode"), {"fixed", "prescribed", "free"});
+    spec.root_mode = name == "fixed"        ? RootMode::fixed
+                     : name == "prescribed" ? RootMode::prescribed
+                                            : RootMode::free;
+  }
+  if (const YAML::Node v = present(m, "position")) {
+    spec.root_position = reader.vec3(v, m.field("position"));
+  }
+  if (const YAML::Node v = present(m, "rpy")) {
+    spec.root_rotation = rotation_rpy(reader.vec3(v, m.field("rpy")) * kDegree);
+  }
+  const YAML::Node motion = present(m, "motion");
+  if (!motion) return;
+  if (spec.root_mode != RootMode::prescribed) {
+    reader.fail(motion, m.field("motion"), "a root motion needs mode: prescribed");
+  }
+  MapReader v(
+      reader, motion, m.field("motion"),
+      {"times", "acceleration", "angular_acceleration", "axis", "velocity", "angular_velocity"});
+  VehicleMotion::Profile& p = s.vehicle_motion;
+  p.times = knot_times(reader, v.required("times"), v.field("times"));
+  const size_t n = p.times.size();
+  p.linear_acceleration = vec3_list(reader, v.required("acceleration"), v.field("acceleration"), n);
+  p.angular_acceleration.assign(n, 0.0);
+  if (const YAML::Node a = present(v, "angular_acceleration")) {
+    p.angular_acceleration = number_list(reader, a, v.field("angular_acceleration"), n);
+  }
+  if (const YAML::Node a = present(v, "axis")) {
+    p.axis = reader.vec3(a, v.field("axis"));
+    if (!(p.axis.norm() > 0)) reader.fail(a, v.field("axis"), "must be nonzero");
+  }
+  if (const YAML::Node a = present(v, "velocity"))
+    p.initial_velocity = reader.vec3(a, v.field("velocity"));
+  if (const YAML::Node a = present(v, "angular_velocity")) {
+    p.initial_angular_velocity = reader.number(a, v.field("angular_velocity"));
+  }
+  s.root_motion = true;
+}
+
+// A stimulation in [0, 1].
+double stimulation_in_range(const yaml::Reader& reader, const YAML::Node& node,
+                            const std::string& field) {
+  const double u = reader.non_negative(node, field);
+  if (u > 1) reader.fail(node, field, "stimulation must be in [0, 1]");
+  return u;
+}
+
+// {pulse: {start, duration, value, base, rise}} or {ramp: {start, end, from, to}}, as a
+// piecewise-linear profile. A pulse rises and falls linearly over `rise` (default 5 ms):
+// a true step would be a discontinuity that every integrator has to find by failing steps.
+PiecewiseLinear<double> stimulation_shape(const yaml::Reader& reader, const YAML::Node& node,
+                                          const std::string& field) {
+  MapReader outer(reader, node, field, {"pulse", "ramp"});
+  if (outer.has("pulse") && outer.has("ramp")) reader.fail(node, field, "either pulse or ramp");
+  if (outer.has("pulse")) {
+    const YAML::Node pulse = outer.required("pulse");
+    MapReader p(reader, pulse, outer.field("pulse"),
+                {"start", "duration", "value", "base", "rise"});
+    const double start = reader.non_negative(p.required("start"), p.field("start"));
+    const double duration = reader.positive(p.required("duration"), p.field("duration"));
+    const double value = stimulation_in_range(reader, p.required("value"), p.field("value"));
+    double base = 0, rise = 0.005;
+    if (const YAML::Node b = present(p, "base"))
+      base = stimulation_in_range(reader, b, p.field("base"));
+    if (const YAML::Node r = present(p, "rise")) rise = reader.positive(r, p.field("rise"));
+    if (!(rise < duration)) {
+      reader.fail(pulse, p.field("rise"), "must be shorter than the pulse's duration");
+    }
+    return PiecewiseLinear<double>({start, start + rise, start + duration, start + duration + rise},
+                                   {base, value, value, base});
+  }
+  const YAML::Node ramp = outer.required("ramp");
+  MapReader r(reader, ramp, outer.field("ramp"), {"start", "end", "from", "to"});
+  const YAML::Node start_node = r.required("start"), end_node = r.required("end");
+  const double start = reader.non_negative(start_node, r.field("start"));
+  const double end = reader.number(end_node, r.field("end"));
+  if (!(end > start)) reader.fail(end_node, r.field("end"), "must be after start");
+  const double from = stimulation_in_range(reader, r.required("from"), r.field("from"));
+  const double to = stimulation_in_range(reader, r.required("to"), r.field("to"));
+  return PiecewiseLinear<double>({start, end}, {from, to});
+}
+
+// The fields of one CSV line (no quoting: numbers and names only).
+std::vector<std::string> csv_fields(const std::string& line) {
+  std::vector<std::string> out;
+  std::string field;
+  std::istringstream in(line);
+  while (std::getline(in, field, ',')) {
+    const size_t a = field.find_first_not_of(" \t\r"), b = field.find_last_not_of(" \t\r");
+    out.push_back(a == std::string::npos ? "" : field.substr(a, b - a + 1));
+  }
+  if (!line.empty() && line.back() == ',') out.emplace_back();
+  return out;
+}
+
+// stimulation.file: a CSV with a header `time,<muscle>,...` and one row per knot; each column
+// becomes that muscle's piecewise-linear u(t). Errors name the CSV file, line and column.
+void read_stimulation_csv(const yaml::Reader& reader, const YAML::Node& node,
+                          const std::string& field, const Model& model,
+                          std::vector<PiecewiseLinear<double>>& stimulation) {
+  const std::string name = reader.string(node, field);
+  const fs::path path =
+      fs::path(name).is_absolute() ? fs::path(name) : fs::path(reader.file()).parent_path() / name;
+  std::ifstream in(path);
+  if (!in) reader.fail(node, field, "cannot read '" + path.string() + "'");
+  const std::string csv = path.string();
+  const auto fail = [&](int line, int column, const std::string& what, const std::string& message) {
+    throw ModelError(csv, SourceLoc{line, column}, what, message);
+  };
+  std::string line;
+  int line_no = 0;
+  std::vector<std::string> header;
+  while (header.empty() && std::getline(in, line)) {
+    ++line_no;
+    if (line.find_first_not_of(" \t\r") == std::string::npos || line[0] == '#') continue;
+    header = csv_fields(line);
+  }
+  if (header.empty()) fail(line_no, 0, "", "empty file: expected a header time,<muscle>,...");
+  if (header[0] != "time") fail(line_no, 1, "time", "the first column must be 'time'");
+  std::vector<int> muscles;
+  for (size_t c = 1; c < header.size(); ++c) {
+    const int id = model.muscle_id(header[c]);
+    if (id < 0) {
+      fail(line_no, static_cast<int>(c + 1), header[c], "no muscle named '" + header[c] + "'");
+    }
+    muscles.push_back(id);
+  }
+  std::vector<double> times;
+  std::vector<std::vector<double>> values(muscles.size());
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (line.find_first_not_of(" \t\r") == std::string::npos || line[0] == '#') continue;
+    const std::vector<std::string> row = csv_fields(line);
+    if (row.size() != header.size()) {
+      fail(line_no, 0, "",
+           "expected " + std::to_string(header.size()) + " fields, found " +
+               std::to_string(row.size()));
+    }
+    for (size_t c = 0; c < row.size(); ++c) {
+      char* end = nullptr;
+      const double x = std::strtod(row[c].c_str(), &end);
+      if (row[c].empty() || *end != '\0' || !std::isfinite(x)) {
+        fail(line_no, static_cast<int>(c + 1), header[c], "not a number: '" + row[c] + "'");
+      }
+      if (c == 0) {
+        if (!times.empty() && !(x > times.back())) {
+          fail(line_no, 1, "time", "times must increase");
+        }
+        times.push_back(x);
+      } else {
+        if (x < 0 || x > 1)
+          fail(line_no, static_cast<int>(c + 1), header[c], "stimulation must be in [0, 1]");
+        values[c - 1].push_back(x);
+      }
+    }
+  }
+  if (times.empty()) fail(line_no, 0, "", "no data rows after the header");
+  for (size_t c = 0; c < muscles.size(); ++c) {
+    stimulation[muscles[c]] = PiecewiseLinear<double>(times, values[c]);
+  }
+}
+
+// A body's name -> id, or an error naming the field.
+int body_ref(const yaml::Reader& reader, const YAML::Node& node, const std::string& field,
+             const Model& model) {
+  const std::string name = reader.string(node, field);
+  const int id = model.body_id(name);
+  if (id < 0) reader.fail(node, field, "no body named '" + name + "'");
+  return id;
+}
+
+// A constant 3-vector or {times, values} (piecewise linear).
+PiecewiseLinear<Vec3> vec3_profile(const yaml::Reader& reader, const YAML::Node& node,
+                                   const std::string& field) {
+  if (!node.IsMap()) return PiecewiseLinear<Vec3>({0.0}, {reader.vec3(node, field)});
+  MapReader p(reader, node, field, {"times", "values"});
+  const std::vector<double> times = knot_times(reader, p.required("times"), p.field("times"));
+  return PiecewiseLinear<Vec3>(
+      times, vec3_list(reader, p.required("values"), p.field("values"), times.size()));
+}
+
+void read_loads(const yaml::Reader& reader, const YAML::Node& list, const Model& model,
+                Scenario& s) {
+  reader.require_sequence(list, "loads");
+  std::map<std::string, int> names;
+  for (size_t i = 0; i < list.size(); ++i) {
+    const std::string f = indexed("loads", i);
+    MapReader e(reader, list[i], f, {"name", "body", "point", "frame", "force", "torque"});
+    PrescribedLoad load;
+    const YAML::Node name = e.required("name");
+    load.name = reader.name(name, e.field("name"));
+    if (!names.emplace(load.name, static_cast<int>(i)).second)
+      reader.fail(name, e.field("name"), "duplicate load name '" + load.name + "'");
+    load.body = body_ref(reader, e.required("body"), e.field("body"), model);
+    if (const YAML::Node v = present(e, "point")) load.point = reader.vec3(v, e.field("point"));
+    if (const YAML::Node v = present(e, "frame")) {
+      load.frame = reader.choice(v, e.field("frame"), {"world", "body"}) == "body" ? Frame::body
+                                                                                   : Frame::world;
+    }
+    if (!e.has("force") && !e.has("torque")) reader.fail(e.loc(), f, "needs a force or a torque");
+    if (const YAML::Node v = present(e, "force"))
+      load.force = vec3_profile(reader, v, e.field("force"));
+    if (const YAML::Node v = present(e, "torque"))
+      load.torque = vec3_profile(reader, v, e.field("torque"));
+    s.loads.push_back(std::move(load));
+  }
+}
+
+void read_outputs(const yaml::Reader& reader, const YAML::Node& node, const Model& model,
+                  Scenario& s) {
+  MapReader m(reader, node, "outputs", {"paths", "points"});
+  if (const YAML::Node v = present(m, "paths")) {
+    if (!v.IsScalar() || (v.Scalar() != "true" && v.Scalar() != "false")) {
+      reader.fail(v, m.field("paths"), "expected true or false");
+    }
+    s.write_paths = v.Scalar() == "true";
+  }
+  if (const YAML::Node list = present(m, "points")) {
+    reader.require_sequence(list, m.field("points"));
+    std::map<std::string, int> names;
+    for (size_t i = 0; i < list.size(); ++i) {
+      const std::string f = indexed(m.field("points"), i);
+      MapReader e(reader, list[i], f, {"name", "body", "point"});
+      TrackedPoint point;
+      const YAML::Node name = e.required("name");
+      point.name = reader.name(name, e.field("name"));
+      if (!names.emplace(point.name, static_cast<int>(i)).second)
+        reader.fail(name, e.field("name"), "duplicate point name '" + point.name + "'");
+      point.body = body_ref(reader, e.required("body"), e.field("body"), model);
+      if (const YAML::Node v = present(e, "point")) point.point = reader.vec3(v, e.field("point"));
+      s.points.push_back(point);
+    }
+  }
+}
 }  // namespace
 
 LoadedScenario load_scenario(const std::string& file) {
@@ -36,8 +323,8 @@ LoadedScenario load_scenario(const std::string& file) {
   const YAML::Node root = yaml::load_file(file);
   if (!root.IsMap()) reader.fail(root, "(top level)", "a scenario file is a YAML mapping");
   MapReader top(reader, root, "",
-                {"format", "description", "model", "duration", "output_rate", "integrator",
-                 "forces", "initial", "stimulation", "contacts"});
+                {"format", "description", "model", "root", "duration", "output_rate", "integrator",
+                 "forces", "initial", "stimulation", "contacts", "loads", "outputs"});
   const YAML::Node format = top.required("format");
   if (reader.string(format, "format") != "allmin-scenario/1") {
     reader.fail(format, "format", "expected 'allmin-scenario/1'");
@@ -56,7 +343,10 @@ LoadedScenario load_scenario(const std::string& file) {
     if (!fs::exists(path)) reader.fail(model_node, "model", "no file '" + path.string() + "'");
     s.model_file = path.string();
   }
-  Model model = load_model(s.model_file);
+  ModelSpec spec = parse_model_yaml(s.model_file);
+  const YAML::Node root_node = present(top, "root");
+  if (root_node) read_root(reader, root_node, spec, s);
+  Model model = compile_model(spec);
 
   s.duration = reader.positive(top.required("duration"), "duration");
   if (const YAML::Node n = present(top, "output_rate")) {
@@ -96,7 +386,11 @@ LoadedScenario load_scenario(const std::string& file) {
 
   // Initial state.
   s.initial_q = Eigen::VectorXd::Zero(model.nq);
-  if (model.root_nv() > 0) s.initial_q[3] = 1;  // identity quaternion
+  if (model.root_nv() > 0) {  // a free root starts at the model's (or the scenario's) root pose
+    const Eigen::Quaterniond orientation(model.root_rotation);
+    s.initial_q.head<3>() = model.root_position;
+    s.initial_q.segment<4>(3) << orientation.w(), orientation.x(), orientation.y(), orientation.z();
+  }
   if (const YAML::Node n = present(top, "initial")) {
     MapReader m(reader, n, "initial", {"posture", "gamma"});
     if (const YAML::Node posture = present(m, "posture")) {
@@ -124,6 +418,7 @@ LoadedScenario load_scenario(const std::string& file) {
   };
   const auto profile = [&](const YAML::Node& node, const std::string& field) {
     if (!node.IsMap()) return PiecewiseLinear<double>({0.0}, {stimulation_value(node, field)});
+    if (node["pulse"] || node["ramp"]) return stimulation_shape(reader, node, field);
     MapReader p(reader, node, field, {"times", "values"});
     const YAML::Node times = p.required("times"), values = p.required("values");
     reader.require_sequence(times, p.field("times"));
@@ -146,9 +441,12 @@ LoadedScenario load_scenario(const std::string& file) {
     if (const YAML::Node d = present(m, "default")) {
       s.stimulation.assign(model.nmuscle(), profile(d, m.field("default")));
     }
+    if (const YAML::Node f = present(m, "file")) {
+      read_stimulation_csv(reader, f, m.field("file"), model, s.stimulation);
+    }
     for (const auto& item : n) {
       const std::string name = item.first.as<std::string>();
-      if (name == "default") continue;
+      if (name == "default" || name == "file") continue;
       const int id = model.muscle_id(name);
       if (id < 0) reader.fail(item.first, m.field(name), "no muscle named '" + name + "'");
       s.stimulation[id] = profile(item.second, m.field(name));
@@ -162,7 +460,7 @@ LoadedScenario load_scenario(const std::string& file) {
       reader.require_sequence(list, m.field("planes"));
       for (size_t i = 0; i < list.size(); ++i) {
         const std::string f = m.field("planes") + "[" + std::to_string(i) + "]";
-        MapReader e(reader, list[i], f, {"name", "point", "normal"});
+        MapReader e(reader, list[i], f, {"name", "point", "normal", "frame"});
         ContactPlane plane;
         const YAML::Node name = e.required("name");
         plane.name = reader.name(name, e.field("name"));
@@ -170,6 +468,15 @@ LoadedScenario load_scenario(const std::string& file) {
         const YAML::Node normal = e.required("normal");
         plane.normal = reader.vec3(normal, e.field("normal"));
         if (!(plane.normal.norm() > 0)) reader.fail(normal, e.field("normal"), "must be nonzero");
+        if (const YAML::Node frame = present(e, "frame")) {
+          if (reader.choice(frame, e.field("frame"), {"world", "vehicle"}) == "vehicle") {
+            if (model.root_mode != RootMode::prescribed) {
+              reader.fail(frame, e.field("frame"),
+                          "'vehicle' needs a prescribed root (root: {mode: prescribed})");
+            }
+            plane.frame = PlaneFrame::vehicle;
+          }
+        }
         if (!planes.emplace(plane.name, static_cast<int>(i)).second)
           reader.fail(name, e.field("name"), "duplicate plane name '" + plane.name + "'");
         s.contacts.planes.push_back(plane);
@@ -179,7 +486,7 @@ LoadedScenario load_scenario(const std::string& file) {
       reader.require_sequence(list, m.field("spheres"));
       for (size_t i = 0; i < list.size(); ++i) {
         const std::string f = m.field("spheres") + "[" + std::to_string(i) + "]";
-        MapReader e(reader, list[i], f, {"name", "body", "center", "radius"});
+        MapReader e(reader, list[i], f, {"name", "body", "center", "radius", "radii", "rpy"});
         ContactSphere sphere;
         const YAML::Node name = e.required("name");
         sphere.name = reader.name(name, e.field("name"));
@@ -189,7 +496,19 @@ LoadedScenario load_scenario(const std::string& file) {
         if (sphere.body < 0)
           reader.fail(body, e.field("body"), "no body named '" + body_name + "'");
         sphere.center = reader.vec3(e.required("center"), e.field("center"));
-        sphere.radius = reader.positive(e.required("radius"), e.field("radius"));
+        if (e.has("radii")) {  // an ellipsoid
+          if (e.has("radius")) reader.fail(e.loc(), f, "give either radius (a sphere) or radii");
+          const YAML::Node radii = e.required("radii");
+          sphere.radii = reader.vec3(radii, e.field("radii"));
+          if (!(sphere.radii.minCoeff() > 0))
+            reader.fail(radii, e.field("radii"), "must all be positive");
+          if (const YAML::Node rpy = present(e, "rpy")) {
+            sphere.rotation = rotation_rpy(reader.vec3(rpy, e.field("rpy")) * kDegree);
+          }
+        } else {
+          if (e.has("rpy")) reader.fail(e.loc(), e.field("rpy"), "only for an ellipsoid (radii)");
+          sphere.radius = reader.positive(e.required("radius"), e.field("radius"));
+        }
         if (!spheres.emplace(sphere.name, static_cast<int>(i)).second)
           reader.fail(name, e.field("name"), "duplicate sphere name '" + sphere.name + "'");
         s.contacts.spheres.push_back(sphere);
@@ -233,6 +552,8 @@ LoadedScenario load_scenario(const std::string& file) {
     }
     validate_contacts(model, s.contacts);
   }
+  if (const YAML::Node n = present(top, "loads")) read_loads(reader, n, model, s);
+  if (const YAML::Node n = present(top, "outputs")) read_outputs(reader, n, model, s);
   return {std::move(model), std::move(s)};
 }
 

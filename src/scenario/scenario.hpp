@@ -1,8 +1,11 @@
 // Scenario files (allmin-scenario/1, YAML): what to simulate with a model. Validated like model
-// files: every problem is one ModelError naming file, line, column and field.
+// files: every problem is one ModelError naming file, line, column and field. The format, with
+// every key, is in docs/scenario-format.md; in short:
 //
 //   format: allmin-scenario/1
 //   model: bundled                 # or a model file, relative to the scenario file
+//   root: {mode: prescribed, position: [0, 0, 0.5], rpy: [0, 0, 0],       # default: the model's
+//          motion: {times: [0, 0.05], acceleration: [[0, 0, 0], [-9.81, 0, 0]]}}   # the vehicle
 //   duration: 0.5                  # s
 //   output_rate: 100               # Hz
 //   integrator: {kind: cvode_bdf, rtol: 1e-6, atol: 1e-8}   # or arkode_erk, fixed_step (step:)
@@ -10,26 +13,41 @@
 //   initial:
 //     posture: {elbow_r_flex_ext: -10}   # deg (DoFs not named: 0)
 //     gamma: 0.01                        # calcium level; muscles start in static equilibrium
-//   stimulation: {default: 0.01, EF_r: 1.0,    # u per muscle: a constant, or piecewise linear
-//                 EE_r: {times: [0, 0.1, 0.2], values: [0, 1, 0]}}   # (held outside the knots)
+//   stimulation: {default: 0.01, EF_r: 1.0,    # u per muscle: a constant, piecewise linear,
+//                 EE_r: {times: [0, 0.1, 0.2], values: [0, 1, 0]},   # (held outside the knots)
+//                 FF_r: {pulse: {start: 0.1, duration: 0.2, value: 1}},
+//                 FE_r: {ramp: {start: 0, end: 0.2, from: 0, to: 1}},
+//                 file: stimulation.csv}   # columns time,<muscle>,... (relative to the scenario)
 //   contacts:
-//     planes: [{name: floor, point: [0, 0, 0], normal: [0, 0, 1]}]
-//     spheres: [{name: heel_r, body: foot_r, center: [0, 0, -0.04], radius: 0.03}]
+//     planes: [{name: floor, point: [0, 0, 0], normal: [0, 0, 1], frame: world}]  # or vehicle
+//     spheres: [{name: heel_r, body: foot_r, center: [0, 0, -0.04], radius: 0.03},
+//               {name: butt_r, body: pelvis, center: [0, -0.1, -0.1], radii: [0.06, 0.05, 0.04]}]
 //     pairs: [{sphere: heel_r, plane: floor, mu_static: 0.9, mu_kinetic: 0.8}]
-//
-// Controllers, root motion and prescribed loads come with later
-// parts of the simulation issue.
+//   loads: [{name: push, body: spine, point: [0, 0, 0.3], frame: world,
+//            force: {times: [0, 0.1], values: [[0, 0, 0], [50, 0, 0]]}, torque: [0, 0, 0]}]
+//   outputs: {paths: true, points: [{name: head, body: head, point: [0, 0, 0.1]}]}
 #pragma once
 
 #include <string>
 
 #include "contact/contact.hpp"
+#include "loads/prescribed_loads.hpp"
 #include "math/piecewise_linear.hpp"
 #include "model/model.hpp"
+#include "multibody/root_motion.hpp"
 #include "simulation/integrator.hpp"
 #include "simulation/rhs.hpp"
 
 namespace allmin {
+
+// A point of a body whose position is written out (point/<name>.x, .y, .z) and whose
+// excursion from its initial position is summarised: in the vehicle (root) frame for a
+// prescribed root, else in the world.
+struct TrackedPoint {
+  std::string name;
+  int body = -1;
+  Vec3 point = Vec3::Zero();  // body frame
+};
 
 struct Scenario {
   std::string file;
@@ -41,6 +59,11 @@ struct Scenario {
   double initial_gamma = 0.01;
   std::vector<PiecewiseLinear<double>> stimulation;  // u(t) per muscle
   ContactModel contacts;
+  bool root_motion = false;  // a prescribed root with vehicle_motion (else it stands still)
+  VehicleMotion::Profile vehicle_motion;
+  std::vector<PrescribedLoad> loads;
+  std::vector<TrackedPoint> points;
+  bool write_paths = false;  // paths.csv: every muscle path point, world
 };
 
 struct LoadedScenario {

@@ -12,6 +12,6 @@ def data():
     return DATA
 
 
-@pytest.fixture
+@pytest.fixture(scope="session")
 def cli():
     return CLI

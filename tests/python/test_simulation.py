@@ -139,8 +139,25 @@ def test_contacts_from_python(model):
         assert not c["sliding"][i]
 
 
+def test_ellipsoid_contacts_from_python(model):
+    # Semi-axes 5, 2 and 3 cm, rolled 90 deg about x: the 2 cm axis is vertical, so a centre
+    # 2 cm - 2 mm above the sole presses the ellipsoid 2 mm into the floor.
+    c = _foot_contacts(model, dissipation=0.0)
+    for sphere in c["spheres"]:
+        del sphere["radius"]
+        sphere.update(radii=[0.05, 0.02, 0.03], rpy=[90, 0, 0],
+                      center=[0.0, 0.0, -0.0692 + 0.02 - 0.002])
+    sim = allmin.Simulation(model, contacts=c)
+    sim.reset(sim.rest_state())
+    sim.step(1e-4)
+    for i in range(2):
+        assert sim.contact["penetration"][i] == pytest.approx(0.002, abs=1e-4)
+
+
 @pytest.mark.parametrize("change, message", [
     (lambda c: c["spheres"][0].update(body="nose"), "no body named 'nose'"),
+    (lambda c: c["spheres"][0].update(radii=[0.1, 0.1, 0.1]), "either radius or radii"),
+    (lambda c: c["spheres"][0].update(rpy=[0, 0, 0]), "only for an ellipsoid"),
     (lambda c: c["spheres"][0].update(radius=-1), r"spheres\[0\]\.radius: must be positive"),
     (lambda c: c["pairs"][0].update(plane="wall"), "no plane named 'wall'"),
     (lambda c: c["pairs"][0].update(mu_static=0.1, mu_kinetic=0.5), "must not exceed mu_static"),
