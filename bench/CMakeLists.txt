@@ -1,10 +1,12 @@
 # Google Benchmark suite: `build/bench/allmin_bench` (see bench/README.md).
 find_package(Simbody CONFIG QUIET)
 
-add_executable(allmin_bench dynamics_bench.cpp muscles_bench.cpp simulation_bench.cpp)
+add_executable(allmin_bench dynamics_bench.cpp muscles_bench.cpp simulation_bench.cpp
+  scenario_bench.cpp)
 target_link_libraries(allmin_bench PRIVATE allmin_lib benchmark::benchmark_main allmin_warnings)
 target_include_directories(allmin_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
-target_compile_definitions(allmin_bench PRIVATE ALLMIN_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
+target_compile_definitions(allmin_bench PRIVATE ALLMIN_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
+  ALLMIN_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
 
 if(Simbody_FOUND)
   # The peer, in the same executable so both are measured in the same run. Simbody 3.7's

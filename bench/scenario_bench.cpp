@@ -1,0 +1,165 @@
+// The example scenarios end to end (scenarios/*.yaml, no files written) with each integrator,
+// and the share of one right-hand side's time per stage on states of the braking run.
+#include <benchmark/benchmark.h>
+
+#include <string>
+#include <vector>
+
+#include "contact/contact.hpp"
+#include "joint_limits/joint_limits.hpp"
+#include "loads/prescribed_loads.hpp"
+#include "multibody/dynamics.hpp"
+#include "multibody/kinematics.hpp"
+#include "multibody/root_motion.hpp"
+#include "muscles/muscle_forces.hpp"
+#include "muscles/muscle_path.hpp"
+#include "scenario/run.hpp"
+#include "simulation/simulation.hpp"
+
+namespace allmin::bench {
+namespace {
+
+const char* const kScenarios[] = {"arm-flexion", "braking", "relaxed-sitting"};
+
+const LoadedScenario& scenario(int index) {
+  static std::vector<LoadedScenario> loaded = [] {
+    std::vector<LoadedScenario> out;
+    for (const char* name : kScenarios) {
+      out.push_back(load_scenario(std::string(ALLMIN_SCENARIO_DIR) + "/" + name + ".yaml"));
+    }
+    return out;
+  }();
+  return loaded[index];
+}
+
+// One whole run per iteration (as `allmin simulate` does it, without writing files). Counters:
+// real-time factor, steps and right-hand sides per run. Arguments: scenario, integrator
+// (0 = the scenario's own, 1 = arkode_erk at the same tolerances).
+void BM_Scenario(benchmark::State& state) {
+  const LoadedScenario& loaded = scenario(static_cast<int>(state.range(0)));
+  Scenario s = loaded.scenario;
+  if (state.range(1) == 1) s.integrator.kind = IntegratorKind::arkode_erk;
+  state.SetLabel(std::string(kScenarios[state.range(0)]) + " " +
+                 std::string(to_string(s.integrator.kind)));
+  RunSummary summary;
+  double simulated = 0, wall = 0;
+  for (auto _ : state) {
+    summary = run_scenario(loaded.model, s, "");
+    if (!summary.complete) {
+      state.SkipWithError(summary.error.c_str());
+      break;
+    }
+    simulated += summary.simulated_time;
+    wall += summary.wall_time;
+  }
+  state.counters["real_time_factor"] = wall > 0 ? simulated / wall : 0;
+  state.counters["steps"] = static_cast<double>(summary.steps);
+  state.counters["rhs"] = static_cast<double>(summary.rhs_evaluations);
+}
+BENCHMARK(BM_Scenario)
+    ->ArgsProduct({{0, 1, 2}, {0, 1}})
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
+
+// The braking run's states every 10 ms, with its simulation set-up, for the stage timings.
+struct BrakingStates {
+  const LoadedScenario& loaded = scenario(1);
+  VehicleMotion vehicle{loaded.scenario.vehicle_motion, loaded.model.root_rotation,
+                        loaded.model.root_position};
+  std::vector<VecX> y;
+  std::vector<double> t;
+  BrakingStates() {
+    RhsOptions options;
+    options.root_motion = &vehicle;
+    Simulation sim(loaded.model, loaded.scenario.integrator, options, loaded.scenario.contacts);
+    sim.excitation().setConstant(0.01);
+    sim.reset(0, sim.rest_state(loaded.scenario.initial_q, loaded.scenario.initial_gamma));
+    for (int k = 1; k <= 80; ++k) {
+      t.push_back(0.01 * k);
+      y.push_back(sim.advance_to(0.01 * k));
+    }
+  }
+};
+
+const BrakingStates& braking_states() {
+  static const BrakingStates states;
+  return states;
+}
+
+// Stage by stage: each state's workspace is prepared by one whole right-hand side (untimed,
+// before the loop), then the timed stage reruns on it; every stage is repeatable on the same
+// inputs, so it does the work it does inside the right-hand side.
+enum Stage { kKinematics, kPaths, kMuscles, kLimits, kContact, kDynamics, kWhole };
+
+void BM_BrakingStage(benchmark::State& state) {
+  const BrakingStates& b = braking_states();
+  const Model& model = b.loaded.model;
+  const ContactModel& contacts = b.loaded.scenario.contacts;
+  const Stage stage = static_cast<Stage>(state.range(0));
+  static const char* const kNames[] = {"kinematics (root motion, position, velocity)",
+                                       "muscle paths + velocities",
+                                       "muscles + activation + generalized forces",
+                                       "joint limits",
+                                       "contact (10 pairs)",
+                                       "forward dynamics",
+                                       "whole right-hand side"};
+  state.SetLabel(kNames[stage]);
+  ContactData contact_data(contacts);
+  RhsOptions options;
+  options.root_motion = &b.vehicle;
+  options.contacts = &contacts;
+  options.contact_data = &contact_data;
+  const StateLayout layout = state_layout(model, options);
+  VecX ydot(layout.size);
+  std::vector<Data> prepared;
+  for (size_t i = 0; i < b.y.size(); ++i) {
+    prepared.emplace_back(model);
+    prepared.back().muscle_excitation.setConstant(0.01);
+    evaluate_rhs(model, prepared.back(), options, b.t[i], b.y[i].data(), ydot.data());
+  }
+  size_t i = 0;
+  for (auto _ : state) {
+    const VecX& y = b.y[i];
+    Data& data = prepared[i];
+    const Eigen::Map<const VecX> q(y.data() + layout.q, model.nq),
+        qd(y.data() + layout.qd, model.nv);
+    switch (stage) {
+      case kKinematics:
+        b.vehicle.apply(b.t[i], data);
+        kinematics_position(model, data, q);
+        kinematics_velocity(model, data, qd);
+        break;
+      case kPaths:
+        muscle_paths(model, data);
+        muscle_velocities(model, data, qd);
+        break;
+      case kMuscles:
+        muscle_forces(model, data);
+        activation_rates(model, data);
+        muscle_generalized_forces(model, data);
+        break;
+      case kLimits:
+        joint_limit_forces(model, q, qd, data.joint_limit_force);
+        break;
+      case kContact:
+        data.body_applied_wrench = data.body_external_wrench;
+        contact_forces(model, contacts, data, contact_data, y.data() + layout.contact,
+                       ydot.data() + layout.contact);
+        break;
+      case kDynamics:
+        forward_dynamics_after_kinematics(model, data, data.generalized_force);
+        break;
+      case kWhole:
+        evaluate_rhs(model, data, options, b.t[i], y.data(), ydot.data());
+        break;
+    }
+    benchmark::DoNotOptimize(data.qdd.data());
+    benchmark::ClobberMemory();
+    i = (i + 1) % b.y.size();
+  }
+}
+BENCHMARK(BM_BrakingStage)->DenseRange(kKinematics, kWhole);
+
+}  // namespace
+}  // namespace allmin::bench
