@@ -277,7 +277,6 @@ void Integrator::reset(double t0, const Eigen::Ref<const Eigen::VectorXd>& y0) {
     s.check(CVodeSetMaxNumSteps(s.memory, o.max_steps), "CVodeSetMaxNumSteps");
     if (o.max_step > 0) s.check(CVodeSetMaxStep(s.memory, o.max_step), "CVodeSetMaxStep");
     if (o.max_order > 0) s.check(CVodeSetMaxOrd(s.memory, o.max_order), "CVodeSetMaxOrd");
-    if (o.stability_limit_detection) s.check(CVodeSetStabLimDet(s.memory, 1), "CVodeSetStabLimDet");
   } else {
     s.memory = ERKStepCreate(&Impl::callback, t0, s.y, s.context);
     if (!s.memory) throw IntegrationError(t0, "SUNDIALS ERKStepCreate failed");
@@ -344,21 +343,6 @@ IntegratorStats Integrator::stats() const {
     ERKStepGetNumRhsEvals(s.memory, &explicit_evals), out.rhs_evaluations = explicit_evals;
     ERKStepGetNumErrTestFails(s.memory, &value), out.error_test_failures = value;
   }
-  return out;
-}
-
-Eigen::VectorXd Integrator::weighted_local_errors() const {
-  const Impl& s = *impl_;
-  if (!s.memory || !s.cvode()) return {};
-  N_Vector errors = N_VClone(s.y), weights = N_VClone(s.y);
-  Eigen::VectorXd out;
-  if (CVodeGetEstLocalErrors(s.memory, errors) == CV_SUCCESS &&
-      CVodeGetErrWeights(s.memory, weights) == CV_SUCCESS) {
-    out = Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(errors), s.size)
-              .cwiseProduct(Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(weights), s.size));
-  }
-  N_VDestroy(errors);
-  N_VDestroy(weights);
   return out;
 }
 

@@ -40,11 +40,13 @@ struct IntegratorSettings {
   // Absolute tolerance per state, replacing atol when not empty (one entry per state). States
   // in different units (rad, rad/s, m, the calcium level) need different ones.
   std::vector<double> atol_per_state;
-  double fixed_step = 1e-4;                // s, fixed_step only
-  double max_step = 0;                     // s, 0 = no limit
-  long max_steps = 1000000;                // internal steps per advance_to
-  int max_order = 0;                       // cvode_bdf: BDF order limit 1-5, 0 = CVODE's 5
-  bool stability_limit_detection = false;  // cvode_bdf: CVodeSetStabLimDet
+  double fixed_step = 1e-4;  // s, fixed_step only
+  double max_step = 0;       // s, 0 = no limit
+  long max_steps = 1000000;  // internal steps per advance_to
+  // cvode_bdf: BDF order limit 1-5, 0 = CVODE's 5. Order <= 2 is A-stable: at loose
+  // tolerances the lightly damped oscillations (joint-limit springs, tendons on light
+  // segments) make higher orders fail (docs/simulation.md).
+  int max_order = 0;
   JacobianMethod jacobian = JacobianMethod::structured;
   LinearSolverKind linear_solver = LinearSolverKind::schur;
 };
@@ -98,9 +100,6 @@ class Integrator {
   void advance_to(double t_out, Eigen::Ref<Eigen::VectorXd> y_out);
   double time() const;
   IntegratorStats stats() const;
-  // cvode_bdf: the last step's local error estimate times the error weights, per state (> 1
-  // fails the error test): which states limit the step size. Empty for the other kinds.
-  Eigen::VectorXd weighted_local_errors() const;
 
  private:
   struct Impl;

@@ -127,16 +127,13 @@ int StructuredJacobian::evaluate(Data& data, const RhsFunction& rhs, double t, c
             (anchor_rates_.segment<3>(3 * i) - anchor_rates0_.segment<3>(3 * i)) * inv_h;
         const Vec3 force_change = (contact_scratch_.force[i] - contact_force0_[i]) * inv_h;
         if (force_change.squaredNorm() == 0) continue;  // out of contact
-        // Its generalized force J_p^T df (the sphere's lowest point, as contact_forces
-        // applies it), then the skeleton's response.
-        const ContactPair& pair = contacts.pairs[i];
-        const ContactSphere& sphere = contacts.spheres[pair.sphere];
-        const Transform& pose = data.body_pose[sphere.body];
-        const Vec3 point =
-            pose.apply(sphere.center) - sphere.radius * contacts.planes[pair.plane].normal;
+        // Its generalized force J_p^T df at the contact point (where contact_forces applies
+        // it), then the skeleton's response.
+        const int body = contacts.spheres[contacts.pairs[i].sphere].body;
+        const Transform& pose = data.body_pose[body];
         for (Vec6& w : data.body_applied_wrench) w.setZero();
-        apply_force(model_, data, sphere.body, pose.R.transpose() * (point - pose.p), force_change,
-                    Frame::world);
+        apply_force(model_, data, body, pose.R.transpose() * (contact_scratch_.point[i] - pose.p),
+                    force_change, Frame::world);
         generalized_applied_forces(model_, data, tau_);
         solve_mass_matrix(model_, data, tau_);
         J.block(layout_.qd, col, nv, 1) = tau_;

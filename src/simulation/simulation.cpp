@@ -6,6 +6,7 @@
 #include <string>
 
 #include "multibody/kinematics.hpp"
+#include "multibody/root_motion.hpp"
 #include "muscles/muscle_path.hpp"
 
 namespace allmin {
@@ -25,15 +26,6 @@ ContactModel validated(const Model& model, ContactModel contacts) {
 }
 
 }  // namespace
-
-std::vector<double> absolute_tolerances(const StateLayout& layout, const StateTolerances& atol) {
-  std::vector<double> out(static_cast<size_t>(layout.size), atol.anchor);
-  std::fill(out.begin() + layout.q, out.begin() + layout.qd, atol.q);
-  std::fill(out.begin() + layout.qd, out.begin() + layout.lce, atol.qd);
-  std::fill(out.begin() + layout.lce, out.begin() + layout.gamma, atol.lce);
-  std::fill(out.begin() + layout.gamma, out.begin() + layout.contact, atol.gamma);
-  return out;
-}
 
 Simulation::Simulation(const Model& model, const IntegratorSettings& settings,
                        const RhsOptions& options, const ContactModel& contacts)
@@ -62,7 +54,7 @@ Simulation::Simulation(const Model& model, const IntegratorSettings& settings,
 
 void Simulation::evaluate(double t, const double* y, double* ydot) {
   if (schedule_) schedule_(t, data_.muscle_excitation);
-  evaluate_rhs(model_, data_, options_, y, ydot);
+  evaluate_rhs(model_, data_, options_, t, y, ydot);
 }
 
 Eigen::VectorXd Simulation::rest_state(const Eigen::Ref<const Eigen::VectorXd>& q, double gamma,
@@ -74,6 +66,7 @@ Eigen::VectorXd Simulation::rest_state(const Eigen::Ref<const Eigen::VectorXd>& 
   Eigen::VectorXd y = Eigen::VectorXd::Zero(layout_.size);
   y.head(model_.nq) = q;
   Data data(model_);
+  if (options_.root_motion) options_.root_motion->apply(0, data);
   kinematics_position(model_, data, q);
   muscle_paths(model_, data);
   if (statuses) statuses->clear();
@@ -104,7 +97,7 @@ void Simulation::reset(double t0, const Eigen::Ref<const Eigen::VectorXd>& y0) {
   integrator_.reset(t0, y_);
   started_ = true;
   if (schedule_) schedule_(t0, data_.muscle_excitation);
-  evaluate_rhs(model_, data_, options_, y_.data(), scratch_.data());  // stage results at y0
+  evaluate_rhs(model_, data_, options_, t0, y_.data(), scratch_.data());  // stage results at y0
 }
 
 const Eigen::VectorXd& Simulation::step(double dt) {
@@ -125,7 +118,7 @@ const Eigen::VectorXd& Simulation::advance_to(double t) {
   // The integrator's last evaluation may lie past t; evaluate once at (t, y) so that data()
   // and contact_data() describe the returned state.
   if (schedule_) schedule_(t, data_.muscle_excitation);
-  evaluate_rhs(model_, data_, options_, y_.data(), scratch_.data());
+  evaluate_rhs(model_, data_, options_, t, y_.data(), scratch_.data());
   return y_;
 }
 

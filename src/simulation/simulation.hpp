@@ -16,29 +16,18 @@
 
 namespace allmin {
 
-// Absolute tolerances by state type, for IntegratorSettings::atol_per_state: the states are
-// in different units, and the velocities of light, lightly damped DoFs (wrists, neck) would
-// otherwise set the step size (docs/simulation.md, "Tolerances").
-struct StateTolerances {
-  double q = 1e-5;       // rad (m for a free root's position)
-  double qd = 1e-3;      // rad/s, m/s
-  double lce = 1e-6;     // m
-  double gamma = 1e-5;   // calcium level, 0-1
-  double anchor = 1e-5;  // m
-};
-std::vector<double> absolute_tolerances(const StateLayout& layout, const StateTolerances& atol);
-
 class Simulation {
  public:
   // `model` must outlive the simulation. The stimulation starts at 0 for every muscle.
   // `contacts` (copied) adds contact pairs; options.contacts / contact_data are set from it.
+  // options.root_motion and options.loads, if set, must outlive the simulation.
   explicit Simulation(const Model& model, const IntegratorSettings& settings = {},
                       const RhsOptions& options = {}, const ContactModel& contacts = {});
 
   // A state at rest: posture q (nq entries), zero velocities, every muscle at calcium level
   // gamma with its static-equilibrium CE length (equilibrium_lce_for_calcium), contact
-  // anchors at the contact points. `statuses`, if given, receives each muscle's equilibrium
-  // status.
+  // anchors at the contact points (a prescribed root at its pose at t = 0). `statuses`, if given,
+  // receives each muscle's equilibrium status.
   Eigen::VectorXd rest_state(const Eigen::Ref<const Eigen::VectorXd>& q, double gamma,
                              std::vector<EquilibriumStatus>* statuses = nullptr) const;
 
@@ -64,7 +53,6 @@ class Simulation {
   const Model& model() const { return model_; }
   Data& data() { return data_; }
   IntegratorStats stats() const { return integrator_.stats(); }
-  const Integrator& integrator() const { return integrator_; }
   const StateLayout& layout() const { return layout_; }
   const ContactData& contact_data() const { return contact_data_; }
 

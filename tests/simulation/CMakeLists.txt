@@ -5,5 +5,6 @@ add_executable(simulation_tests rhs_test.cpp integrator_test.cpp contact_test.cp
 target_link_libraries(simulation_tests PRIVATE allmin_lib GTest::gtest_main allmin_warnings)
 target_include_directories(simulation_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_compile_definitions(simulation_tests PRIVATE
-  ALLMIN_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
+  ALLMIN_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
+  ALLMIN_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
 gtest_discover_tests(simulation_tests DISCOVERY_TIMEOUT 30)

@@ -5,10 +5,16 @@
 
 #include <Eigen/LU>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <limits>
+#include <memory>
 #include <random>
 
 #include "model/load_model.hpp"
+#include "multibody/root_motion.hpp"
+#include "scenario/run.hpp"
+#include "scenario/scenario.hpp"
 #include "simulation/block_schur_solver.hpp"
 #include "simulation/jacobian.hpp"
 #include "simulation/simulation.hpp"
@@ -57,6 +63,8 @@ struct JacobianCase {
   Model model;
   ContactModel contacts;
   VecX y;
+  std::shared_ptr<VehicleMotion> vehicle;  // a prescribed root's motion, or none
+  double t = 0;
 };
 
 // A state away from equilibrium: random velocities, stretched CE lengths, varied calcium and,
@@ -80,19 +88,35 @@ VecX perturbed_state(Simulation& sim, VecX y, std::mt19937& rng) {
 std::vector<JacobianCase> jacobian_cases() {
   std::vector<JacobianCase> cases;
   {
-    JacobianCase c{load_model(bundled_model_path()), {}, {}};
+    JacobianCase c{load_model(bundled_model_path()), {}, {}, {}, 0};
     Simulation sim(c.model);
     std::mt19937 rng(1);
     c.y = perturbed_state(sim, sim.rest_state(VecX::Zero(c.model.nq), 0.2), rng);
     cases.push_back(std::move(c));
   }
   {
-    JacobianCase c{test::seated_occupant_model(), {}, {}};
+    JacobianCase c{test::seated_occupant_model(), {}, {}, {}, 0};
     const VecX q = test::seated_posture(c.model);
     c.contacts = test::seated_contacts(c.model, q);
     Simulation sim(c.model, {}, {}, c.contacts);
     std::mt19937 rng(2);
     c.y = perturbed_state(sim, sim.rest_state(q, 0.2), rng);
+    cases.push_back(std::move(c));
+  }
+  {
+    // Braking at 0.3 s (decelerating): prescribed root, planes in the vehicle frame, ellipsoids;
+    // its initial state presses the spheres into their planes.
+    LoadedScenario loaded = load_scenario(std::string(ALLMIN_SCENARIO_DIR) + "/braking.yaml");
+    JacobianCase c{loaded.model, loaded.scenario.contacts, {}, {}, 0.3};
+    c.vehicle = std::make_shared<VehicleMotion>(loaded.scenario.vehicle_motion,
+                                                c.model.root_rotation, c.model.root_position);
+    Simulation sim(c.model, {}, {}, c.contacts);
+    std::mt19937 rng(3);
+    VecX y = sim.rest_state(loaded.scenario.initial_q, 0.2);
+    for (int i = sim.layout().contact; i < sim.layout().size; ++i) {
+      y[i] += 0.002 * std::uniform_real_distribution<double>(-1, 1)(rng);  // stretch the springs
+    }
+    c.y = y;
     cases.push_back(std::move(c));
   }
   return cases;
@@ -112,8 +136,11 @@ std::vector<JacobianCase> jacobian_cases() {
 // do not enter each other's rows at all), which is what the Schur solver assumes.
 TEST(StructuredJacobian, MatchesDifferenceQuotients) {
   for (JacobianCase& c : jacobian_cases()) {
-    SCOPED_TRACE(c.contacts.pairs.empty() ? "arm model" : "seated occupant");
+    SCOPED_TRACE(c.contacts.pairs.empty() ? "arm model"
+                 : c.vehicle              ? "braking"
+                                          : "seated occupant");
     RhsOptions options;
+    options.root_motion = c.vehicle.get();
     ContactData contact_data(c.contacts);
     if (!c.contacts.pairs.empty())
       options.contacts = &c.contacts, options.contact_data = &contact_data;
@@ -121,21 +148,22 @@ TEST(StructuredJacobian, MatchesDifferenceQuotients) {
     const int n = layout.size;
     Data data(c.model);
     data.muscle_excitation.setConstant(0.4);
-    const RhsFunction rhs = [&](double, const double* y, double* ydot) {
-      evaluate_rhs(c.model, data, options, y, ydot);
+    const RhsFunction rhs = [&](double t, const double* y, double* ydot) {
+      evaluate_rhs(c.model, data, options, t, y, ydot);
     };
     StructuredJacobian structured(c.model, options);
     Eigen::MatrixXd J(n, n);
-    EXPECT_EQ(structured.evaluate(data, rhs, 0, c.y.data(), J.data()), 1 + c.model.nq + c.model.nv);
+    EXPECT_EQ(structured.evaluate(data, rhs, c.t, c.y.data(), J.data()),
+              1 + c.model.nq + c.model.nv);
     if (!c.contacts.pairs.empty()) {
       // The case must exercise contact forces.
-      evaluate_rhs(c.model, data, options, c.y.data(), VecX(n).data());
+      evaluate_rhs(c.model, data, options, c.t, c.y.data(), VecX(n).data());
       int touching = 0;
       for (double f : contact_data.normal_force) touching += f > 0;
       EXPECT_GE(touching, 4);
     }
     VecX f0(n), fp(n), fm(n), y = c.y;
-    rhs(0, y.data(), f0.data());
+    rhs(c.t, y.data(), f0.data());
     std::vector<int> group(n, -1);
     const auto blocks = structured.local_blocks();
     for (size_t b = 0; b < blocks.size(); ++b) {
@@ -147,12 +175,12 @@ TEST(StructuredJacobian, MatchesDifferenceQuotients) {
       const double hc = std::cbrt(std::numeric_limits<double>::epsilon()) * scale;
       const double hf = structured.difference_step(j, c.y[j]);
       y[j] = c.y[j] + hc;
-      rhs(0, y.data(), fp.data());
+      rhs(c.t, y.data(), fp.data());
       y[j] = c.y[j] - hc;
-      rhs(0, y.data(), fm.data());
+      rhs(c.t, y.data(), fm.data());
       const VecX central = (fp - fm) / (2 * hc);
       y[j] = c.y[j] + hf;
-      rhs(0, y.data(), fp.data());
+      rhs(c.t, y.data(), fp.data());
       y[j] = c.y[j];
       const VecX forward = (fp - f0) / hf;
       const double column = central.cwiseAbs().maxCoeff();
@@ -176,48 +204,105 @@ TEST(StructuredJacobian, MatchesDifferenceQuotients) {
   }
 }
 
-// Exploration (prints errors and counts of candidate settings; no assertion).
-TEST(StructuredJacobian, DISABLED_ExploreSettings) {
-  for (const test::SimulationCase& c : {test::arm_flexion_case(), test::seated_occupant_case()}) {
-    std::setvbuf(stdout, nullptr, _IONBF, 0);
-    IntegratorSettings tight;
-    tight.rtol = tight.atol = c.contacts.pairs.empty() ? 1e-11 : 1e-9;
-    IntegratorStats stats;
-    const auto reference = test::run_case(c, tight, &stats);
-    if (!c.contacts.pairs.empty()) {
-      tight.rtol = tight.atol = 1e-10;
-      std::printf("seated 1e-9 vs 1e-10: %.3g\n",
-                  test::max_difference(test::run_case(c, tight), reference));
-    }
-    std::printf("%s reference: %ld steps %ld rhs\n", c.name, stats.steps, stats.rhs_evaluations);
-    for (double rtol : {1e-4, 1e-6}) {
-      for (double qd : {1e-5, 1e-3, 1e-1}) {
-        for (double q : {1e-8, 1e-5}) {
-          IntegratorSettings s;
-          s.rtol = rtol;
-          s.max_order = 2;
-          StateTolerances t;
-          t.q = q;
-          t.qd = qd;
-          t.lce = q / 10;
-          t.gamma = q;
-          t.anchor = q;
-          s.atol_per_state = absolute_tolerances(StateLayout(c.model, c.contacts.nstate()), t);
-          const auto run = test::run_case(c, s, &stats);
-          const double e = test::max_difference(run, reference);
-          Eigen::Index worst = 0;
-          double worst_value = 0;
-          for (size_t k = 0; k < run.size(); ++k) {
-            Eigen::Index i;
-            const double v = (run[k] - reference[k]).cwiseAbs().maxCoeff(&i);
-            if (v > worst_value) worst_value = v, worst = i;
-          }
-          std::printf("rtol %g atol q %g qd %g: error %.3g rad (%s), %ld steps, %ld rhs, %ld jac\n",
-                      rtol, q, qd, e, c.model.dof_names[c.model.root_nv() + worst].c_str(),
-                      stats.steps, stats.rhs_evaluations, stats.jacobian_evaluations);
-        }
-      }
-    }
+// The joint angles of a scenario run every output row (columns q/<dof>).
+std::vector<VecX> scenario_angles(const LoadedScenario& loaded, const IntegratorSettings& settings,
+                                  RunSummary* summary = nullptr) {
+  Scenario s = loaded.scenario;
+  s.integrator = settings;
+  RunTable table;
+  const RunSummary run = run_scenario(loaded.model, s, "", nullptr, &table);
+  if (summary) *summary = run;
+  std::vector<int> columns;
+  for (size_t i = 0; i < table.columns.size(); ++i) {
+    if (table.columns[i].rfind("q/", 0) == 0) columns.push_back(static_cast<int>(i));
+  }
+  std::vector<VecX> out;
+  const size_t width = table.columns.size();
+  for (size_t row = 0; row * width < table.values.size(); ++row) {
+    VecX q(columns.size());
+    for (size_t k = 0; k < columns.size(); ++k) q[k] = table.values[row * width + columns[k]];
+    out.push_back(q);
+  }
+  return out;
+}
+
+// Braking (scenarios/braking.yaml: prescribed root, planes in the vehicle frame, ellipsoids,
+// ten contacts) with the structured Jacobian and Schur solver against CVODE's difference
+// quotients and dense LU, both at the scenario's tolerances (rtol 1e-6, atol 1e-8). Against a
+// reference at 1e-9 they were 2.7e-5 and 7.7e-5 rad off when this was written, so they must
+// agree to well within the 1e-3 rad target.
+TEST(StructuredJacobian, BrakingAgreesWithDifferenceQuotients) {
+  const LoadedScenario loaded = load_scenario(std::string(ALLMIN_SCENARIO_DIR) + "/braking.yaml");
+  IntegratorSettings old_default = loaded.scenario.integrator;
+  old_default.jacobian = JacobianMethod::difference_quotient;
+  old_default.linear_solver = LinearSolverKind::dense;
+  RunSummary structured_run, old_run;
+  const auto structured = scenario_angles(loaded, loaded.scenario.integrator, &structured_run);
+  const auto old = scenario_angles(loaded, old_default, &old_run);
+  ASSERT_TRUE(structured_run.complete) << structured_run.error;
+  ASSERT_EQ(structured.size(), old.size());
+  const double difference = test::max_difference(structured, old);
+  EXPECT_LT(difference, 1e-3);
+  EXPECT_LT(structured_run.rhs_evaluations, old_run.rhs_evaluations);
+  std::printf("braking: max |q_structured - q_dq| = %.3g rad; rhs %ld vs %ld; %.3g vs %.3g s\n",
+              difference, structured_run.rhs_evaluations, old_run.rhs_evaluations,
+              structured_run.wall_time, old_run.wall_time);
+}
+
+// Arm flexion (0.2 s) through Simulation with the structured Jacobian and Schur solver against
+// CVODE's difference quotients and dense LU at 1e-11, with the bound of
+// Integrator.ArmFlexionImplicitAndExplicitAgree (1e3 x the tolerance; the error must also
+// fall with it). The faster setting rtol 1e-5, atol 1e-7, BDF order <= 2 must meet the
+// issue's 1e-3 rad.
+TEST(StructuredJacobian, ArmFlexionConvergesToTheReference) {
+  const test::SimulationCase c = test::arm_flexion_case();
+  IntegratorSettings reference_settings;
+  reference_settings.rtol = reference_settings.atol = 1e-11;
+  reference_settings.jacobian = JacobianMethod::difference_quotient;
+  reference_settings.linear_solver = LinearSolverKind::dense;
+  const auto reference = test::run_case(c, reference_settings);
+  double previous = 1;
+  for (double tol : {1e-6, 1e-8}) {
+    IntegratorSettings s;
+    s.rtol = s.atol = tol;
+    const double error = test::max_difference(test::run_case(c, s), reference);
+    EXPECT_LT(error, 1e3 * tol);
+    EXPECT_LT(error, previous);
+    previous = error;
+    std::printf("structured + Schur at %g: max |q - q_ref| = %.3g rad\n", tol, error);
+  }
+  IntegratorSettings fast;
+  fast.rtol = 1e-5;
+  fast.atol = 1e-7;
+  fast.max_order = 2;
+  const double error = test::max_difference(test::run_case(c, fast), reference);
+  EXPECT_LT(error, 1e-3);
+  std::printf("rtol 1e-5, atol 1e-7, order <= 2: max |q - q_ref| = %.3g rad\n", error);
+}
+
+// atol_per_state: equal entries behave exactly as the scalar atol; a wrong length is an error.
+TEST(Integrator, PerStateToleranceMatchesScalar) {
+  const auto rhs = [](double, const double* y, double* ydot) {
+    ydot[0] = -y[0];
+    ydot[1] = -50 * y[1];
+  };
+  for (IntegratorKind kind : {IntegratorKind::cvode_bdf, IntegratorKind::arkode_erk}) {
+    IntegratorSettings scalar;
+    scalar.kind = kind;
+    scalar.rtol = scalar.atol = 1e-7;
+    IntegratorSettings vector = scalar;
+    vector.atol_per_state = {1e-7, 1e-7};
+    Integrator a(2, rhs, scalar), b(2, rhs, vector);
+    a.reset(0, Eigen::Vector2d(1, 1));
+    b.reset(0, Eigen::Vector2d(1, 1));
+    Eigen::VectorXd ya(2), yb(2);
+    a.advance_to(1, ya);
+    b.advance_to(1, yb);
+    EXPECT_EQ(ya, yb);
+    EXPECT_EQ(a.stats().steps, b.stats().steps);
+    vector.atol_per_state = {1e-7};
+    Integrator wrong(2, rhs, vector);
+    EXPECT_THROW(wrong.reset(0, Eigen::Vector2d(1, 1)), IntegrationError);
   }
 }
 
