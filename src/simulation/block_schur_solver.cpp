@@ -6,6 +6,54 @@
 
 namespace allmin {
 
+namespace {
+
+// The inverse of a block of at most kMaxBlockSize: closed forms for 1 x 1 to 3 x 3 (the
+// muscle and contact blocks; a generic LU on these tiny matrices cost more than the rest of
+// the elimination), full-pivoting LU beyond. False if singular or not finite.
+template <class Matrix>
+bool invert_small(const Matrix& A, Matrix& inverse) {
+  const auto n = A.rows();
+  if (n == 1) {
+    inverse(0, 0) = 1 / A(0, 0);
+    return std::isfinite(inverse(0, 0));
+  }
+  if (n == 2) {
+    const double det = A(0, 0) * A(1, 1) - A(0, 1) * A(1, 0);
+    if (!(det != 0) || !std::isfinite(det)) return false;
+    const double inv = 1 / det;
+    inverse(0, 0) = A(1, 1) * inv;
+    inverse(0, 1) = -A(0, 1) * inv;
+    inverse(1, 0) = -A(1, 0) * inv;
+    inverse(1, 1) = A(0, 0) * inv;
+    return true;
+  }
+  if (n == 3) {
+    const double c00 = A(1, 1) * A(2, 2) - A(1, 2) * A(2, 1);
+    const double c01 = A(1, 2) * A(2, 0) - A(1, 0) * A(2, 2);
+    const double c02 = A(1, 0) * A(2, 1) - A(1, 1) * A(2, 0);
+    const double det = A(0, 0) * c00 + A(0, 1) * c01 + A(0, 2) * c02;
+    if (!(det != 0) || !std::isfinite(det)) return false;
+    const double inv = 1 / det;
+    inverse(0, 0) = c00 * inv;
+    inverse(1, 0) = c01 * inv;
+    inverse(2, 0) = c02 * inv;
+    inverse(0, 1) = (A(0, 2) * A(2, 1) - A(0, 1) * A(2, 2)) * inv;
+    inverse(1, 1) = (A(0, 0) * A(2, 2) - A(0, 2) * A(2, 0)) * inv;
+    inverse(2, 1) = (A(0, 1) * A(2, 0) - A(0, 0) * A(2, 1)) * inv;
+    inverse(0, 2) = (A(0, 1) * A(1, 2) - A(0, 2) * A(1, 1)) * inv;
+    inverse(1, 2) = (A(0, 2) * A(1, 0) - A(0, 0) * A(1, 2)) * inv;
+    inverse(2, 2) = (A(0, 0) * A(1, 1) - A(0, 1) * A(1, 0)) * inv;
+    return true;
+  }
+  const Eigen::FullPivLU<Matrix> lu(A);
+  if (!lu.isInvertible()) return false;
+  inverse = lu.inverse();
+  return inverse.allFinite();
+}
+
+}  // namespace
+
 BlockSchurSolver::BlockSchurSolver(int size, const std::vector<std::vector<int>>& blocks)
     : size_(size) {
   std::vector<char> in_block(static_cast<size_t>(size), 0);
@@ -56,11 +104,7 @@ bool BlockSchurSolver::factorize(const double* A) {
     for (int i = 0; i < nb; ++i) {
       for (int j = 0; j < nb; ++j) block(i, j) = at(b.index[i], b.index[j]);
     }
-    // Full pivoting: the blocks are tiny, and a muscle's block can be badly scaled (l_CE in
-    // metres against gamma in [0, 1]).
-    const Eigen::FullPivLU<BlockMatrix> block_lu(block);
-    if (!block_lu.isInvertible()) return false;
-    b.inverse = block_lu.inverse();
+    if (!invert_small(block, b.inverse)) return false;
     // Which core columns and rows the block touches (a muscle: the q and qd of the DoFs it
     // spans; every qd row through the mass matrix).
     b.columns.clear();

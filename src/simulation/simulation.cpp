@@ -1,6 +1,5 @@
 #include "simulation/simulation.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>

@@ -26,8 +26,9 @@ namespace {
 // A matrix with the solver's structure (entries between different blocks zero) equals the
 // dense LU's solution to rounding: relative residual and deviation of order eps cond(A).
 TEST(BlockSchurSolver, MatchesDenseLu) {
-  const int n = 12;
-  const std::vector<std::vector<int>> blocks = {{3, 9}, {4, 5, 11}, {7}, {10, 8}};
+  // Blocks of sizes 1 to 4: every closed-form inverse and the LU beyond.
+  const int n = 14;
+  const std::vector<std::vector<int>> blocks = {{3, 9}, {4, 5, 11}, {7}, {10, 8, 12, 13}};
   std::vector<int> group(n, -1);
   for (size_t b = 0; b < blocks.size(); ++b) {
     for (int i : blocks[b]) group[i] = static_cast<int>(b);
@@ -228,9 +229,10 @@ std::vector<VecX> scenario_angles(const LoadedScenario& loaded, const Integrator
 
 // Braking (scenarios/braking.yaml: prescribed root, planes in the vehicle frame, ellipsoids,
 // ten contacts) with the structured Jacobian and Schur solver against CVODE's difference
-// quotients and dense LU, both at the scenario's tolerances (rtol 1e-6, atol 1e-8). Against a
-// reference at 1e-9 they were 2.7e-5 and 7.7e-5 rad off when this was written, so they must
-// agree to well within the 1e-3 rad target.
+// quotients and dense LU, both at the scenario's tolerances (rtol 1e-6, atol 1e-8). They must
+// agree to the 1e-3 rad target. Against a reference at 1e-9 they were 6.2e-4 and
+// 7.7e-5 rad off when this was written (both in the neck, which amplifies rounding-level
+// differences: docs/simulation.md), and 6.3e-4 rad apart.
 TEST(StructuredJacobian, BrakingAgreesWithDifferenceQuotients) {
   const LoadedScenario loaded = load_scenario(std::string(ALLMIN_SCENARIO_DIR) + "/braking.yaml");
   IntegratorSettings old_default = loaded.scenario.integrator;
@@ -303,6 +305,89 @@ TEST(Integrator, PerStateToleranceMatchesScalar) {
     vector.atol_per_state = {1e-7};
     Integrator wrong(2, rhs, vector);
     EXPECT_THROW(wrong.reset(0, Eigen::Vector2d(1, 1)), IntegrationError);
+  }
+}
+
+// Exploration for docs/simulation.md: the maximum joint-angle error of candidate settings on
+// a scenario (ALLMIN_EXPLORE_SCENARIO, default braking) against rtol = atol = 1e-9, with
+// counts and wall time. It prints and asserts nothing, so it is disabled; run it with
+// --gtest_also_run_disabled_tests --gtest_filter='*Explore*'.
+TEST(StructuredJacobian, DISABLED_ExploreSettings) {
+  std::setvbuf(stdout, nullptr, _IONBF, 0);
+  const char* name = std::getenv("ALLMIN_EXPLORE_SCENARIO");
+  const LoadedScenario loaded =
+      load_scenario(std::string(ALLMIN_SCENARIO_DIR) + "/" + (name ? name : "braking") + ".yaml");
+  IntegratorSettings tight;
+  tight.rtol = tight.atol = 1e-9;
+  RunSummary summary;
+  // The reference is slow (~65 s for braking): cached in /tmp between explorations.
+  const std::string cache = std::string("/tmp/allmin_reference_") + (name ? name : "braking");
+  std::vector<VecX> reference;
+  if (FILE* f = std::fopen(cache.c_str(), "rb")) {
+    int rows = 0, cols = 0;
+    if (std::fread(&rows, sizeof rows, 1, f) == 1 && std::fread(&cols, sizeof cols, 1, f) == 1) {
+      for (int r = 0; r < rows; ++r) {
+        VecX q(cols);
+        if (std::fread(q.data(), sizeof(double), cols, f) != static_cast<size_t>(cols)) break;
+        reference.push_back(q);
+      }
+    }
+    std::fclose(f);
+  }
+  if (reference.empty()) {
+    reference = scenario_angles(loaded, tight, &summary);
+    std::printf("reference: %ld steps %ld rhs %.3g s\n", summary.steps, summary.rhs_evaluations,
+                summary.wall_time);
+    if (FILE* f = std::fopen(cache.c_str(), "wb")) {
+      const int rows = static_cast<int>(reference.size());
+      const int cols = static_cast<int>(reference[0].size());
+      std::fwrite(&rows, sizeof rows, 1, f);
+      std::fwrite(&cols, sizeof cols, 1, f);
+      for (const VecX& q : reference) std::fwrite(q.data(), sizeof(double), cols, f);
+      std::fclose(f);
+    }
+  }
+  struct Candidate {
+    const char* label;
+    double rtol, atol;
+    int order;
+    JacobianMethod jacobian;
+    LinearSolverKind solver;
+  };
+  const JacobianMethod dq = JacobianMethod::difference_quotient, st = JacobianMethod::structured;
+  const LinearSolverKind dense = LinearSolverKind::dense, schur = LinearSolverKind::schur;
+  const Candidate candidates[] = {
+      {"DQ / dense 1e-6 / 1e-8 (old default)", 1e-6, 1e-8, 0, dq, dense},
+      {"structured / Schur 1e-6 / 1e-8 (default)", 1e-6, 1e-8, 0, st, schur},
+      {"structured / Schur 1e-6 / 1e-8 order <= 2", 1e-6, 1e-8, 2, st, schur},
+      {"structured / Schur 1e-5 / 1e-7", 1e-5, 1e-7, 0, st, schur},
+      {"structured / Schur 1e-5 / 1e-7 order <= 2", 1e-5, 1e-7, 2, st, schur},
+      {"structured / Schur 1e-4 / 1e-6 order <= 2", 1e-4, 1e-6, 2, st, schur},
+  };
+  for (const Candidate& c : candidates) {
+    IntegratorSettings s;
+    s.rtol = c.rtol;
+    s.atol = c.atol;
+    s.max_order = c.order;
+    s.jacobian = c.jacobian;
+    s.linear_solver = c.solver;
+    s.max_steps = 200000;
+    const auto run = scenario_angles(loaded, s, &summary);
+    const double e = run.size() == reference.size() ? test::max_difference(run, reference) : -1;
+    // Where the largest error is: joint and output row.
+    Eigen::Index worst_joint = 0;
+    size_t worst_row = 0;
+    double worst = -1;
+    for (size_t k = 0; k < std::min(run.size(), reference.size()); ++k) {
+      Eigen::Index i = 0;
+      const double v = (run[k] - reference[k]).cwiseAbs().maxCoeff(&i);
+      if (v > worst) worst = v, worst_joint = i, worst_row = k;
+    }
+    const int joint_dof = loaded.model.root_nv() + static_cast<int>(worst_joint);
+    std::printf("%s: error %.3g rad (%s, row %zu), %ld steps, %ld rhs, %.3g ms%s\n", c.label, e,
+                loaded.model.dof_names[joint_dof].c_str(), worst_row, summary.steps,
+                summary.rhs_evaluations, 1e3 * summary.wall_time,
+                summary.complete ? "" : " INCOMPLETE");
   }
 }
 
