@@ -33,6 +33,8 @@ struct Integrator::Impl {
   std::function<std::string(int)> state_name;
   SUNContext context = nullptr;
   N_Vector y = nullptr;
+  N_Vector dydt = nullptr;  // the step hook's derivative
+  StepHook step_hook;
   SUNMatrix matrix = nullptr;
   SUNLinearSolver solver = nullptr;
   void* memory = nullptr;
@@ -98,7 +100,8 @@ struct Integrator::Impl {
     if (solver) SUNLinSolFree(solver);
     if (matrix) SUNMatDestroy(matrix);
     if (y) N_VDestroy(y);
-    memory = nullptr, solver = nullptr, matrix = nullptr, y = nullptr;
+    if (dydt) N_VDestroy(dydt);
+    memory = nullptr, solver = nullptr, matrix = nullptr, y = nullptr, dydt = nullptr;
   }
 };
 
@@ -125,6 +128,7 @@ void Integrator::reset(double t0, const Eigen::Ref<const Eigen::VectorXd>& y0) {
   s.t = t0;
   s.rhs_failure.clear();
   s.y = N_VNew_Serial(s.size, s.context);
+  s.dydt = N_VNew_Serial(s.size, s.context);
   Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(s.y), s.size) = y0;
   const IntegratorSettings& o = s.settings;
   if (s.cvode()) {
@@ -159,18 +163,61 @@ void Integrator::advance_to(double t_out, Eigen::Ref<Eigen::VectorXd> y_out) {
   Impl& s = *impl_;
   if (!s.memory) throw IntegrationError(s.t, "advance_to before reset");
   double t_reached = s.t;
-  const int flag = s.cvode() ? CVode(s.memory, t_out, s.y, &t_reached, CV_NORMAL)
-                             : ERKStepEvolve(s.memory, t_out, s.y, &t_reached, ARK_NORMAL);
-  if (flag < 0) {
+  const auto solver_failure = [&](int flag) {
     if (!s.rhs_failure.empty()) throw IntegrationError(s.rhs_failure_time, s.rhs_failure);
     char* name = s.cvode() ? CVodeGetReturnFlagName(flag) : ERKStepGetReturnFlagName(flag);
     std::ostringstream message;
     message << to_string(s.settings.kind) << " failed at t = " << t_reached << " s: " << name;
     std::free(name);  // SUNDIALS allocates the name
     throw IntegrationError(t_reached, message.str());
+  };
+  if (!s.step_hook) {
+    const int flag = s.cvode() ? CVode(s.memory, t_out, s.y, &t_reached, CV_NORMAL)
+                               : ERKStepEvolve(s.memory, t_out, s.y, &t_reached, ARK_NORMAL);
+    if (flag < 0) solver_failure(flag);
+  } else {
+    // One accepted step at a time, each shown to the hook, until the internal time passes
+    // t_out; then y(t_out) from the same interpolant the NORMAL mode uses.
+    double t_internal = t_reached;
+    s.check(s.cvode() ? CVodeGetCurrentTime(s.memory, &t_internal)
+                      : ERKStepGetCurrentTime(s.memory, &t_internal),
+            "GetCurrentTime");
+    long steps = 0;
+    while (t_internal < t_out) {
+      if (++steps > s.settings.max_steps) {
+        t_reached = t_internal;
+        solver_failure(s.cvode() ? CV_TOO_MUCH_WORK : ARK_TOO_MUCH_WORK);
+      }
+      const int flag = s.cvode() ? CVode(s.memory, t_out, s.y, &t_internal, CV_ONE_STEP)
+                                 : ERKStepEvolve(s.memory, t_out, s.y, &t_internal, ARK_ONE_STEP);
+      if (flag < 0) {
+        t_reached = t_internal;
+        solver_failure(flag);
+      }
+      s.check(s.cvode() ? CVodeGetDky(s.memory, t_internal, 1, s.dydt)
+                        : ERKStepGetDky(s.memory, t_internal, 1, s.dydt),
+              "GetDky");
+      s.step_hook(t_internal, N_VGetArrayPointer(s.y), N_VGetArrayPointer(s.dydt));
+    }
+    s.check(
+        s.cvode() ? CVodeGetDky(s.memory, t_out, 0, s.y) : ERKStepGetDky(s.memory, t_out, 0, s.y),
+        "GetDky");
+    t_reached = t_out;
   }
   s.t = t_reached;
   y_out = Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(s.y), s.size);
+}
+
+void Integrator::set_step_hook(StepHook hook) {
+  impl_->step_hook = std::move(hook);
+}
+
+void Integrator::set_max_step(double max_step) {
+  impl_->settings.max_step = max_step;
+}
+
+const IntegratorSettings& Integrator::settings() const {
+  return impl_->settings;
 }
 
 double Integrator::time() const {

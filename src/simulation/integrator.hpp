@@ -5,7 +5,8 @@
 //   arkode_erk   ARKODE ERKStep, adaptive explicit Runge-Kutta (Dormand-Prince 5(4));
 //   fixed_step   ARKODE ERKStep at a fixed step (classical-order-4 Zonneveld table).
 // advance_to() returns y at any requested time by the integrator's own interpolation (dense
-// output), independent of the internal steps.
+// output), independent of the internal steps. An optional step hook sees every accepted step
+// (the solution history that delayed controllers read).
 #pragma once
 
 #include <Eigen/Core>
@@ -58,6 +59,16 @@ class Integrator {
   Integrator& operator=(const Integrator&) = delete;
 
   void reset(double t0, const Eigen::Ref<const Eigen::VectorXd>& y0);
+  // Called after every accepted internal step with its time t, y(t) and dy/dt there as the
+  // integrator's interpolant gives it (GetDky, k = 1; for BDF this is f(t, y) to within the
+  // Newton tolerance, for ERK the first-same-as-last stage). With a hook, advance_to takes
+  // single steps (ONE_STEP mode) until it reaches t_out and then interpolates y(t_out), as the
+  // NORMAL mode does internally. An empty hook removes it.
+  using StepHook = std::function<void(double t, const double* y, const double* dydt)>;
+  void set_step_hook(StepHook hook);
+  // The limit on the internal step [s] (0: none), from the next reset().
+  void set_max_step(double max_step);
+  const IntegratorSettings& settings() const;
   // Integrates to t_out > time() and writes y(t_out). Throws IntegrationError.
   void advance_to(double t_out, Eigen::Ref<Eigen::VectorXd> y_out);
   double time() const;
