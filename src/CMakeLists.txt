@@ -21,11 +21,17 @@ add_library(allmin_lib
   muscles/muscle_forces.cpp
   muscles/equilibrium.cpp
   contact/contact.cpp
+  controllers/delay_buffer.cpp
+  controllers/controller.cpp
+  controllers/lambda_controller.cpp
+  controllers/reflex_controller.cpp
+  controllers/controller_spec.cpp
   simulation/rhs.cpp
   simulation/integrator.cpp
   simulation/simulation.cpp
   scenario/scenario.cpp
   scenario/run.cpp
+  scenario/controllers_section.cpp
 )
 set_target_properties(allmin_lib PROPERTIES OUTPUT_NAME allmin)
 target_include_directories(allmin_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

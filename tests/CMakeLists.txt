@@ -2,6 +2,7 @@ add_subdirectory(model)
 add_subdirectory(multibody)
 add_subdirectory(muscles)
 add_subdirectory(simulation)
+add_subdirectory(controllers)
 
 if(ALLMIN_PYTHON)
   # The pytest suite (Debian's python3-pytest, for the interpreter the module is built for).

@@ -2,7 +2,10 @@
 
 #include <Eigen/Geometry>
 
+#include <stdexcept>
+
 #include "contact/contact.hpp"
+#include "controllers/controller.hpp"
 #include "joint_limits/joint_limits.hpp"
 #include "multibody/dynamics.hpp"
 #include "muscles/muscle_forces.hpp"
@@ -19,6 +22,14 @@ StateLayout state_layout(const Model& model, const RhsOptions& options) {
 
 void evaluate_rhs(const Model& model, Data& data, const RhsOptions& options, const double* y,
                   double* ydot) {
+  if (options.controllers) {
+    throw std::logic_error("evaluate_rhs: controllers need the time t (the overload with t)");
+  }
+  evaluate_rhs(model, data, options, 0.0, y, ydot);
+}
+
+void evaluate_rhs(const Model& model, Data& data, const RhsOptions& options, double t,
+                  const double* y, double* ydot) {
   const StateLayout layout = state_layout(model, options);
   const ConstMap q(y + layout.q, model.nq), qd(y + layout.qd, model.nv);
   const int nm = model.nmuscle();
@@ -36,6 +47,8 @@ void evaluate_rhs(const Model& model, Data& data, const RhsOptions& options, con
     muscle_paths(model, data);
     muscle_velocities(model, data, qd);
     muscle_forces(model, data);
+    // Controllers need l_CE and dl_CE (muscle_forces) and set the u activation_rates reads.
+    if (options.controllers) options.controllers->apply(model, t, data);
     activation_rates(model, data);
     if (options.muscles) {
       muscle_generalized_forces(model, data);

@@ -1,6 +1,8 @@
 // The right-hand side dy/dt = f(t, y) of the whole model (seed eqs. 1-9), through the named
-// stages: kinematics -> muscle paths & moment arms -> muscles & activation -> joint limits ->
-// dynamics. Inputs besides y: the stimulation u in data.muscle_excitation, external loads in
+// stages: kinematics -> muscle paths & moment arms -> muscles -> controllers -> activation ->
+// joint limits -> dynamics. Inputs besides t and y: the (open-loop) stimulation u in
+// data.muscle_excitation (the controllers replace the entries of the muscles they control),
+// external loads in
 // data.body_external_wrench (set by the caller; contact forces are added to them into
 // data.body_applied_wrench), and for a prescribed root its motion in data.root_*. One
 // evaluation, no allocation.
@@ -15,6 +17,7 @@ namespace allmin {
 
 struct ContactModel;
 struct ContactData;
+class ControllerSet;
 
 struct RhsOptions {
   bool muscles = true;       // muscle forces act (their states evolve either way)
@@ -23,13 +26,22 @@ struct RhsOptions {
   // pair, and the pair forces are written to *contact_data. Both or neither.
   const ContactModel* contacts = nullptr;
   ContactData* contact_data = nullptr;
+  // Muscle-level controllers (controllers/controller.hpp): the stage between muscle_forces and
+  // activation_rates, at time t. Their delay history is fed by the caller (Simulation).
+  ControllerSet* controllers = nullptr;
 };
 
 // The state layout for a model with these options (contact anchors at the end).
 StateLayout state_layout(const Model& model, const RhsOptions& options);
 
 // Evaluates ydot = f(t, y). y and ydot have state_layout(model, options).size entries. Leaves every
-// stage's results for state y in `data` (muscle forces, joint-limit forces, accelerations).
+// stage's results for state y in `data` (muscle forces, joint-limit forces, accelerations, and
+// the stimulation the muscles received in muscle_excitation).
+void evaluate_rhs(const Model& model, Data& data, const RhsOptions& options, double t,
+                  const double* y, double* ydot);
+
+// The same for a right-hand side without time-dependent stages; throws std::logic_error when
+// options.controllers is set (they need t).
 void evaluate_rhs(const Model& model, Data& data, const RhsOptions& options, const double* y,
                   double* ydot);
 

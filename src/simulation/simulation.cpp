@@ -34,14 +34,40 @@ Simulation::Simulation(const Model& model, const IntegratorSettings& settings,
       layout_(state_layout(model, options_)),
       data_(model),
       integrator_(
-          layout_.size,
-          [this](double t, const double* y, double* ydot) {
-            if (schedule_) schedule_(t, data_.muscle_excitation);
-            evaluate_rhs(model_, data_, options_, y, ydot);
-          },
+          layout_.size, [this](double t, const double* y, double* ydot) { evaluate(t, y, ydot); },
           settings, [this](int i) { return state_name(model_, i); }),
+      user_max_step_(settings.max_step),
+      open_loop_(Eigen::VectorXd::Zero(model.nmuscle())),
       y_(Eigen::VectorXd::Zero(layout_.size)),
       scratch_(layout_.size) {}
+
+void Simulation::evaluate(double t, const double* y, double* ydot) {
+  data_.muscle_excitation = open_loop_;  // same size: no allocation
+  if (schedule_) schedule_(t, data_.muscle_excitation);
+  evaluate_rhs(model_, data_, options_, t, y, ydot);
+}
+
+void Simulation::add_controller(std::shared_ptr<Controller> controller) {
+  const double delay = controller ? controller->delay() : 0;
+  const IntegratorSettings& settings = integrator_.settings();
+  if (settings.kind == IntegratorKind::fixed_step && delay > 0 && settings.fixed_step > delay) {
+    throw std::invalid_argument(
+        "a controller delay of " + std::to_string(delay) + " s is shorter than the fixed step " +
+        std::to_string(settings.fixed_step) + " s: delayed signals must come from accepted steps");
+  }
+  controllers_.add(model_, std::move(controller));
+  options_.controllers = &controllers_;
+  // Steps no longer than the shortest delay: then t - delay never lies past the last
+  // accepted step when the integrator evaluates f at t.
+  const double limit = controllers_.min_positive_delay();
+  double max_step = user_max_step_;
+  if (limit > 0 && (max_step == 0 || limit < max_step)) max_step = limit;
+  integrator_.set_max_step(max_step);
+  integrator_.set_step_hook([this](double t, const double* y, const double* dydt) {
+    controllers_.accept_step(model_, t, y + layout_.lce, dydt + layout_.lce, data_);
+  });
+  if (started_) reset(time_, y_);
+}
 
 Eigen::VectorXd Simulation::rest_state(const Eigen::Ref<const Eigen::VectorXd>& q, double gamma,
                                        std::vector<EquilibriumStatus>* statuses) const {
@@ -81,8 +107,14 @@ void Simulation::reset(double t0, const Eigen::Ref<const Eigen::VectorXd>& y0) {
   time_ = t0;
   integrator_.reset(t0, y_);
   started_ = true;
-  if (schedule_) schedule_(t0, data_.muscle_excitation);
-  evaluate_rhs(model_, data_, options_, y_.data(), scratch_.data());  // stage results at y0
+  if (options_.controllers) {
+    // The controllers' history starts from l_CE and dl_CE at y0, which do not depend on u.
+    options_.controllers = nullptr;
+    evaluate(t0, y_.data(), scratch_.data());
+    options_.controllers = &controllers_;
+    controllers_.start(model_, t0, data_);
+  }
+  evaluate(t0, y_.data(), scratch_.data());  // stage results at y0
 }
 
 const Eigen::VectorXd& Simulation::step(double dt) {
@@ -102,8 +134,7 @@ const Eigen::VectorXd& Simulation::advance_to(double t) {
   time_ = t;
   // The integrator's last evaluation may lie past t; evaluate once at (t, y) so that data()
   // and contact_data() describe the returned state.
-  if (schedule_) schedule_(t, data_.muscle_excitation);
-  evaluate_rhs(model_, data_, options_, y_.data(), scratch_.data());
+  evaluate(t, y_.data(), scratch_.data());
   return y_;
 }
 

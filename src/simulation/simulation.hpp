@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "contact/contact.hpp"
+#include "controllers/controller.hpp"
 #include "model/data.hpp"
 #include "muscles/equilibrium.hpp"
 #include "simulation/integrator.hpp"
@@ -41,13 +42,24 @@ class Simulation {
 
   double time() const { return time_; }
   const Eigen::VectorXd& state() const { return y_; }
-  // The stimulation u of each muscle, held constant between steps (a change is a jump the
-  // error control sees; reset() afterwards for a clean restart).
-  Eigen::VectorXd& excitation() { return data_.muscle_excitation; }
-  // Or a stimulation that varies in time: `schedule(t, u)` writes u(t) before every
-  // right-hand side (and at every returned state). Empty: the constant excitation().
+  // The open-loop stimulation u of each muscle, held constant between steps (a change is a
+  // jump the error control sees; reset() afterwards for a clean restart). Muscles with a
+  // controller get its command instead (hybrid: on top of this); data().muscle_excitation
+  // holds the u the muscles received at the current state.
+  Eigen::VectorXd& excitation() { return open_loop_; }
+  // Or a stimulation that varies in time: `schedule(t, u)` writes the open-loop u(t) before
+  // every right-hand side (and at every returned state). Empty: the constant excitation().
   using Schedule = std::function<void(double t, Eigen::VectorXd& u)>;
   void set_stimulation_schedule(Schedule schedule) { schedule_ = std::move(schedule); }
+  // Adds a muscle-level controller (controllers/). Its delayed signals come from the accepted
+  // steps; the internal step is limited to the shortest positive delay so that t - delay
+  // always lies in the accepted history (a fixed step longer than it is an
+  // std::invalid_argument). Lambdas left at their default take the l_CE of the state of the
+  // first reset() after the controller was added; added after reset(), the simulation restarts
+  // from its current state. Throws std::invalid_argument for a muscle already controlled.
+  void add_controller(std::shared_ptr<Controller> controller);
+  const ControllerSet& controllers() const { return controllers_; }
+
   const Model& model() const { return model_; }
   Data& data() { return data_; }
   IntegratorStats stats() const { return integrator_.stats(); }
@@ -63,9 +75,14 @@ class Simulation {
   Data data_;
   Integrator integrator_;
   Schedule schedule_;
-  Eigen::VectorXd y_, scratch_;
+  ControllerSet controllers_;
+  double user_max_step_ = 0;  // the settings' max_step, before the delays limit it
+  Eigen::VectorXd open_loop_, y_, scratch_;
   double time_ = 0;
   bool started_ = false;
+
+  // The right-hand side at (t, y): the open-loop stimulation, then the stages.
+  void evaluate(double t, const double* y, double* ydot);
 };
 
 }  // namespace allmin
