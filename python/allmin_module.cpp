@@ -5,11 +5,15 @@
 #include <pybind11/stl.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <optional>
 #include <set>
 
+#include "controllers/lambda_controller.hpp"
+#include "controllers/reflex_controller.hpp"
 #include "joint_limits/joint_limits.hpp"
 #include "model/load_model.hpp"
 #include "multibody/dynamics.hpp"
@@ -330,6 +334,121 @@ allmin::ContactModel contacts_arg(const Model& model, const py::dict& spec) {
     throw py::value_error(std::string("contacts.") + e.what());
   }
   return c;
+}
+
+// ---- Controllers ------------------------------------------------------------------------------
+
+// The model indices of `muscles` (None: all muscles), or a KeyError naming a bad one.
+std::vector<int> muscle_indices(const Model& m,
+                                const std::optional<std::vector<std::string>>& muscles) {
+  std::vector<int> out;
+  if (!muscles) {
+    for (int i = 0; i < m.nmuscle(); ++i) out.push_back(i);
+    return out;
+  }
+  for (const auto& name : *muscles) out.push_back(muscle_index(m, name));
+  if (out.empty()) throw py::value_error("muscles: lists no muscle");
+  return out;
+}
+
+// A per-muscle value: None (keep `fallback`), a number for all, a sequence (one per listed
+// muscle) or a dict {muscle name: value} (the others keep `fallback`).
+std::vector<double> per_muscle_values(const Model& m, const std::vector<int>& muscles,
+                                      const py::object& value, double fallback, const char* name) {
+  std::vector<double> out(muscles.size(), fallback);
+  if (value.is_none()) return out;
+  if (py::isinstance<py::dict>(value)) {
+    for (const auto& [key, v] : value.cast<py::dict>()) {
+      const int id = muscle_index(m, key.cast<std::string>());
+      const auto at = std::find(muscles.begin(), muscles.end(), id);
+      if (at == muscles.end()) {
+        throw py::value_error(std::string(name) + ": muscle '" + key.cast<std::string>() +
+                              "' is not among the controller's muscles");
+      }
+      out[at - muscles.begin()] = v.cast<double>();
+    }
+    return out;
+  }
+  if (py::isinstance<py::float_>(value) || py::isinstance<py::int_>(value)) {
+    out.assign(muscles.size(), value.cast<double>());
+    return out;
+  }
+  const auto list = value.cast<std::vector<double>>();
+  if (list.size() != muscles.size()) {
+    throw py::value_error(std::string(name) + " has " + std::to_string(list.size()) +
+                          " entries for " + std::to_string(muscles.size()) + " muscles");
+  }
+  return list;
+}
+
+// A controller in Python: callback(t, lce, dlce, u_open) -> u, arrays over its muscles (in the
+// order given), lce and dlce delayed by `delay`. Called in every right-hand side, with the GIL
+// held (the simulation is stepped from Python): each call builds four small arrays and runs
+// Python code, tens of microseconds against a few for the whole built-in right-hand side.
+class PythonController : public allmin::Controller {
+ public:
+  PythonController(std::vector<int> muscles, double delay, py::function callback)
+      : Controller(std::move(muscles), delay), callback_(std::move(callback)) {}
+  std::string kind() const override { return "callback"; }
+
+  void command(const Model&, const allmin::ControllerInput& in, Eigen::VectorXd& u) override {
+    const std::vector<int>& ids = muscles();
+    const auto n = static_cast<py::ssize_t>(ids.size());
+    py::array_t<double> lce(n), dlce(n), open(n);
+    for (py::ssize_t i = 0; i < n; ++i) {
+      lce.mutable_at(i) = in.lce[ids[i]];
+      dlce.mutable_at(i) = in.dlce[ids[i]];
+      open.mutable_at(i) = u[ids[i]];
+    }
+    const Array out = Array::ensure(callback_(in.t, lce, dlce, open));
+    if (!out || out.ndim() != 1 || out.shape(0) != n) {
+      throw std::runtime_error("the controller callback must return " + std::to_string(n) +
+                               " values (one per controlled muscle)");
+    }
+    for (py::ssize_t i = 0; i < n; ++i) {
+      if (!std::isfinite(out.at(i))) {
+        throw std::runtime_error("the controller callback returned a non-finite u");
+      }
+      u[ids[i]] = out.at(i);
+    }
+  }
+
+ private:
+  py::function callback_;
+};
+
+py::dict controller_dict(const Model& m, const allmin::Controller& c) {
+  py::dict d;
+  d["kind"] = c.kind();
+  std::vector<std::string> names;
+  for (const int i : c.muscles()) names.push_back(m.muscle_names[i]);
+  d["muscles"] = names;
+  d["delay"] = c.delay();
+  if (const auto* l = dynamic_cast<const allmin::LambdaController*>(&c)) {
+    std::vector<double> kp, kd, lambda, dlambda;
+    for (const auto& p : l->parameters()) {
+      kp.push_back(p.kp), kd.push_back(p.kd), lambda.push_back(p.lambda);
+      dlambda.push_back(p.dlambda);
+    }
+    d["kp"] = kp, d["kd"] = kd, d["lambda"] = lambda, d["dlambda"] = dlambda;
+  } else if (const auto* r = dynamic_cast<const allmin::ReflexController*>(&c)) {
+    std::vector<double> threshold, reference;
+    for (const auto& p : r->parameters()) {
+      threshold.push_back(p.threshold), reference.push_back(p.reference);
+    }
+    d["threshold"] = threshold, d["reference"] = reference;
+    d["latched"] = std::vector<bool>(r->latched().begin(), r->latched().end());
+  }
+  return d;
+}
+
+// Adds a controller, turning the C++ argument errors into ValueError.
+void add_controller(allmin::Simulation& sim, std::shared_ptr<allmin::Controller> controller) {
+  try {
+    sim.add_controller(std::move(controller));
+  } catch (const std::invalid_argument& e) {
+    throw py::value_error(e.what());
+  }
 }
 
 }  // namespace
@@ -827,6 +946,95 @@ PYBIND11_MODULE(_allmin, m) {
             sim.excitation()[muscle_index(sim.model(), name)] = u;
           },
           py::arg("name"), py::arg("u"))
+      .def(
+          "add_lambda_controller",
+          [](Simulation& sim, std::optional<std::vector<std::string>> muscles, py::object kp,
+             py::object kd, double delay, py::object lambda_, py::object dlambda, bool hybrid) {
+            const Model& mod = sim.model();
+            const std::vector<int> ids = muscle_indices(mod, muscles);
+            const auto kps = per_muscle_values(mod, ids, kp, 3.0, "kp");
+            const auto kds = per_muscle_values(mod, ids, kd, 1.0, "kd");
+            const auto lambdas = per_muscle_values(
+                mod, ids, lambda_, std::numeric_limits<double>::quiet_NaN(), "lambda_");
+            const auto dlambdas = per_muscle_values(mod, ids, dlambda, 0.0, "dlambda");
+            std::vector<allmin::LambdaParameters> params(ids.size());
+            for (size_t i = 0; i < ids.size(); ++i)
+              params[i] = {kps[i], kds[i], lambdas[i], dlambdas[i]};
+            std::shared_ptr<allmin::Controller> c;
+            try {
+              c = std::make_shared<allmin::LambdaController>(ids, params, delay, hybrid);
+            } catch (const std::invalid_argument& e) {
+              throw py::value_error(e.what());
+            }
+            add_controller(sim, c);
+          },
+          py::arg("muscles") = py::none(), py::arg("kp") = 3.0, py::arg("kd") = 1.0,
+          py::arg("delay") = 0.0, py::arg("lambda_") = py::none(), py::arg("dlambda") = 0.0,
+          py::arg("hybrid") = false,
+          "equilibrium-point (lambda) control of `muscles` (default all): u = clamp([kp (l_CE - "
+          "lambda) + kd (dl_CE - dlambda)] / l_CEopt, 0, 1) while l_CE > lambda, else 0, with "
+          "l_CE, dl_CE delayed by `delay` s; hybrid=True adds the open-loop excitation before "
+          "clamping. kp (dimensionless), kd [s], lambda_ [m] (default: the l_CE at the next "
+          "reset) and dlambda [m/s]: a number, a list per muscle or a dict by muscle name")
+      .def(
+          "add_reflex_controller",
+          [](Simulation& sim, std::optional<std::vector<std::string>> muscles, py::object threshold,
+             double delay, py::object reference) {
+            const Model& mod = sim.model();
+            const std::vector<int> ids = muscle_indices(mod, muscles);
+            const auto thresholds = per_muscle_values(mod, ids, threshold, 0.05, "threshold");
+            const auto references = per_muscle_values(
+                mod, ids, reference, std::numeric_limits<double>::quiet_NaN(), "reference");
+            std::vector<allmin::ReflexParameters> params(ids.size());
+            for (size_t i = 0; i < ids.size(); ++i) params[i] = {thresholds[i], references[i]};
+            std::shared_ptr<allmin::Controller> c;
+            try {
+              c = std::make_shared<allmin::ReflexController>(ids, params, delay);
+            } catch (const std::invalid_argument& e) {
+              throw py::value_error(e.what());
+            }
+            add_controller(sim, c);
+          },
+          py::arg("muscles") = py::none(), py::arg("threshold") = 0.05, py::arg("delay") = 0.0,
+          py::arg("reference") = py::none(),
+          "stretch reflex: u = 1 once the delayed CE strain (l_CE - reference) / reference "
+          "exceeds `threshold`, held while the strain stays >= 0; otherwise the open-loop "
+          "excitation. reference [m] defaults to the l_CE at the next reset")
+      .def(
+          "add_callback_controller",
+          [](Simulation& sim, py::function callback,
+             std::optional<std::vector<std::string>> muscles, double delay) {
+            std::shared_ptr<allmin::Controller> c;
+            try {
+              c = std::make_shared<PythonController>(muscle_indices(sim.model(), muscles), delay,
+                                                     std::move(callback));
+            } catch (const std::invalid_argument& e) {
+              throw py::value_error(e.what());
+            }
+            add_controller(sim, c);
+          },
+          py::arg("callback"), py::arg("muscles") = py::none(), py::arg("delay") = 0.0,
+          "a controller in Python: callback(t, lce, dlce, u_open) -> u, 1-D arrays over "
+          "`muscles` (default all, in the order given), lce [m] and dlce [m/s] delayed by "
+          "`delay` s, u_open the open-loop excitation. Called in every right-hand side with "
+          "the GIL held: far slower than the built-in controllers")
+      .def_property_readonly(
+          "controllers",
+          [](const Simulation& sim) {
+            py::list out;
+            for (const auto& c : sim.controllers().controllers())
+              out.append(controller_dict(sim.model(), *c));
+            return out;
+          },
+          "the controllers and their parameters (lambda filled in once started)")
+      .def_property_readonly(
+          "applied_excitation",
+          [](Simulation& sim) { return to_numpy(sim.data().muscle_excitation); },
+          "the stimulation u each muscle received at the current state: the open-loop "
+          "excitation, or its controller's command")
+      .def_property_readonly(
+          "muscle_dlce", [](Simulation& sim) { return to_numpy(sim.data().muscle_dlce); },
+          "dl_CE/dt of every muscle at the current state [m/s]")
       .def_property_readonly("state_names",
                              [](const Simulation& sim) {
                                std::vector<std::string> names;

@@ -64,6 +64,8 @@ RunSummary run_scenario(const Model& model, const Scenario& scenario, const std:
     for (size_t m = 0; m < scenario.stimulation.size(); ++m)
       u[m] = scenario.stimulation[m].value(t);
   });
+  for (const ControllerSpec& spec : scenario.controllers) sim.add_controller(make_controller(spec));
+  const bool controlled = !scenario.controllers.empty();
   std::vector<EquilibriumStatus> statuses;
   const Eigen::VectorXd y0 = sim.rest_state(scenario.initial_q, scenario.initial_gamma, &statuses);
   for (int m = 0; m < model.nmuscle(); ++m) {
@@ -82,6 +84,8 @@ RunSummary run_scenario(const Model& model, const Scenario& scenario, const std:
   for (int d = 0; d < model.nv; ++d) csv << ",qd/" << model.dof_names[d];
   for (const char* prefix : {"a/", "gamma/", "lce/", "f/"})
     for (const auto& name : model.muscle_names) csv << "," << prefix << name;
+  if (controlled)
+    for (const auto& name : model.muscle_names) csv << ",u/" << name;
   for (int i = 0; i < npair; ++i)
     for (const char* c : {"fx", "fy", "fz", "fn"})
       csv << ",contact/" << pair_name(scenario.contacts, i) << "/" << c;
@@ -106,6 +110,8 @@ RunSummary run_scenario(const Model& model, const Scenario& scenario, const std:
         summary.peak_muscle = model.muscle_names[m];
       }
     }
+    if (controlled)
+      for (int m = 0; m < model.nmuscle(); ++m) csv << "," << d.muscle_excitation[m];
     const ContactData& c = sim.contact_data();
     for (int i = 0; i < npair; ++i) {
       csv << "," << c.force[i].x() << "," << c.force[i].y() << "," << c.force[i].z() << ","

@@ -1,6 +1,7 @@
 // Runs a scenario and writes its results folder:
 //   results.csv   time and named columns: q/<dof>, qd/<dof>, a/<muscle>, gamma/<muscle>,
-//                 lce/<muscle>, f/<muscle>, contact/<pair>/fx, fy, fz, fn (world, N),
+//                 lce/<muscle>, f/<muscle>, with controllers u/<muscle> (the stimulation
+//                 the muscles received), contact/<pair>/fx, fy, fz, fn (world, N),
 //                 energy/kinetic, energy/potential (J); one row per output time
 //   states.sto    the same run as an OpenSim 4 storage file (joint values and speeds, muscle
 //                 activations and fibre lengths, named as OpenSim state variables)

@@ -8,6 +8,7 @@
 
 #include "model/load_model.hpp"
 #include "model/yaml_reader.hpp"
+#include "scenario/controllers_section.hpp"
 
 namespace allmin {
 namespace {
@@ -37,7 +38,7 @@ LoadedScenario load_scenario(const std::string& file) {
   if (!root.IsMap()) reader.fail(root, "(top level)", "a scenario file is a YAML mapping");
   MapReader top(reader, root, "",
                 {"format", "description", "model", "duration", "output_rate", "integrator",
-                 "forces", "initial", "stimulation", "contacts"});
+                 "forces", "initial", "stimulation", "contacts", "controllers"});
   const YAML::Node format = top.required("format");
   if (reader.string(format, "format") != "allmin-scenario/1") {
     reader.fail(format, "format", "expected 'allmin-scenario/1'");
@@ -232,6 +233,9 @@ LoadedScenario load_scenario(const std::string& file) {
       }
     }
     validate_contacts(model, s.contacts);
+  }
+  if (const YAML::Node n = present(top, "controllers")) {
+    s.controllers = read_controllers(reader, n, "controllers", model, s.integrator);
   }
   return {std::move(model), std::move(s)};
 }

@@ -16,14 +16,18 @@
 //     planes: [{name: floor, point: [0, 0, 0], normal: [0, 0, 1]}]
 //     spheres: [{name: heel_r, body: foot_r, center: [0, 0, -0.04], radius: 0.03}]
 //     pairs: [{sphere: heel_r, plane: floor, mu_static: 0.9, mu_kinetic: 0.8}]
+//   controllers:                       # muscle-level controllers (controllers_section.hpp)
+//     - {kind: lambda, muscles: [EF_r, EE_r], kp: 3, kd: 1, delay: 0.0, lambda: initial}
+//     - {kind: reflex, muscles: [FF_r], threshold: 0.05, delay: 0.025}
 //
-// Controllers, root motion and prescribed loads come with later
+// Root motion and prescribed loads come with later
 // parts of the simulation issue.
 #pragma once
 
 #include <string>
 
 #include "contact/contact.hpp"
+#include "controllers/controller_spec.hpp"
 #include "math/piecewise_linear.hpp"
 #include "model/model.hpp"
 #include "simulation/integrator.hpp"
@@ -41,6 +45,7 @@ struct Scenario {
   double initial_gamma = 0.01;
   std::vector<PiecewiseLinear<double>> stimulation;  // u(t) per muscle
   ContactModel contacts;
+  std::vector<ControllerSpec> controllers;
 };
 
 struct LoadedScenario {
