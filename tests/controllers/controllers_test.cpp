@@ -274,6 +274,13 @@ TEST(Controllers, BadControllersAreRejected) {
   EXPECT_THROW(
       sim.add_controller(std::make_shared<LambdaController>(std::vector<int>{999}, one, 0, false)),
       std::invalid_argument);
+  // The right-hand side without t cannot run controllers.
+  ControllerSet set;
+  RhsOptions options;
+  options.controllers = &set;
+  Data data(model);
+  VecX y = VecX::Zero(sim.layout().size), ydot(sim.layout().size);
+  EXPECT_THROW(evaluate_rhs(model, data, options, y.data(), ydot.data()), std::logic_error);
   IntegratorSettings fixed;
   fixed.kind = IntegratorKind::fixed_step;
   fixed.fixed_step = 1e-3;

@@ -1,6 +1,7 @@
 """Muscle-level controllers from Python (allmin.Simulation.add_*_controller) and in scenario
 files (controllers:)."""
 import csv
+import pathlib
 import subprocess
 
 import numpy as np
@@ -162,3 +163,22 @@ def test_bad_controller_entries(cli, tmp_path, entry, line, message):
     assert len(lines) == 1, result.stderr
     assert lines[0].startswith(f"{scenario}:{line}:"), lines[0]
     assert message in lines[0], lines[0]
+
+
+def test_example_scenario_holds_the_forearm_that_falls_without_its_controllers(cli, tmp_path):
+    example = pathlib.Path(__file__).parents[2] / "scenarios" / "forearm-lambda-hold.yaml"
+    text = example.read_text()
+    passive = tmp_path / "passive.yaml"
+    passive.write_text(text[:text.index("controllers:")])
+    drifts = []
+    for name, scenario in (("held", example), ("passive", passive)):
+        out = tmp_path / name
+        result = run(cli, "simulate", str(scenario), "-o", str(out))
+        assert result.returncode == 0, result.stderr
+        with open(out / "results.csv") as f:
+            rows = list(csv.reader(f))
+        elbow = rows[0].index("q/elbow_r_flex_ext")
+        drifts.append(max(abs(float(r[elbow]) + np.radians(90)) for r in rows[1:]))
+    # The same bounds as the C++ test of this set-up (controllers_test.cpp).
+    assert drifts[0] < np.radians(20)
+    assert drifts[1] > np.radians(45)
