@@ -77,8 +77,10 @@ TEST(Controllers, DelayedLambdaCommandEqualsTheLawOnTheDelayedRecord) {
   const Model& model = bundled();
   const double delay = 0.02, dt = 1e-3;
   const std::vector<int> muscles = ids(model, {"EF_r", "EE_r"});
-  const auto worst_error = [&](double tol, double kd, double* bound) {
+  const auto worst_error = [&](double tol, double kd, double* bound,
+                               IntegratorKind kind = IntegratorKind::cvode_bdf) {
     IntegratorSettings s;
+    s.kind = kind;
     s.rtol = s.atol = tol;
     Simulation sim(model, s);
     LambdaParameters gains;
@@ -115,6 +117,10 @@ TEST(Controllers, DelayedLambdaCommandEqualsTheLawOnTheDelayedRecord) {
                 error, bound);
     EXPECT_LE(error, bound);
   }
+  // The explicit integrator's history (Dormand-Prince dense output) meets the same bound.
+  const double explicit_error = worst_error(1e-6, 0, &bound, IntegratorKind::arkode_erk);
+  std::printf("kd = 0, arkode_erk at 1e-6: %.2e (bound %.2e)\n", explicit_error, bound);
+  EXPECT_LE(explicit_error, bound);
   const double coarse = worst_error(1e-6, 1, &unused), fine = worst_error(1e-8, 1, &unused);
   std::printf("kd = 1 s: %.2e (tol 1e-6), %.2e (tol 1e-8)\n", coarse, fine);
   EXPECT_LE(fine, coarse / 10);
