@@ -39,6 +39,7 @@ Simulation::Simulation(const Model& model, const IntegratorSettings& settings,
       user_max_step_(settings.max_step),
       open_loop_(Eigen::VectorXd::Zero(model.nmuscle())),
       y_(Eigen::VectorXd::Zero(layout_.size)),
+      hook_ydot_(layout_.size),
       scratch_(layout_.size) {}
 
 void Simulation::evaluate(double t, const double* y, double* ydot) {
@@ -63,8 +64,15 @@ void Simulation::add_controller(std::shared_ptr<Controller> controller) {
   double max_step = user_max_step_;
   if (limit > 0 && (max_step == 0 || limit < max_step)) max_step = limit;
   integrator_.set_max_step(max_step);
-  integrator_.set_step_hook([this](double t, const double* y, const double* dydt) {
-    controllers_.accept_step(model_, t, y + layout_.lce, dydt + layout_.lce, data_);
+  // The history gets dl_CE = f(t, y) at each accepted state, what an undelayed controller sees
+  // there, rather than the interpolant's derivative (for BDF that differs on stiff tendons by
+  // up to 0.24 m/s at rtol 1e-6). One right-hand side per step, controllers off (dl_CE does
+  // not depend on u).
+  integrator_.set_step_hook([this](double t, const double* y, const double*) {
+    options_.controllers = nullptr;
+    evaluate(t, y, hook_ydot_.data());
+    options_.controllers = &controllers_;
+    controllers_.accept_step(model_, t, y + layout_.lce, hook_ydot_.data() + layout_.lce, data_);
   });
   if (started_) reset(time_, y_);
 }

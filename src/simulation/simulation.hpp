@@ -77,7 +77,7 @@ class Simulation {
   Schedule schedule_;
   ControllerSet controllers_;
   double user_max_step_ = 0;  // the settings' max_step, before the delays limit it
-  Eigen::VectorXd open_loop_, y_, scratch_;
+  Eigen::VectorXd open_loop_, y_, hook_ydot_, scratch_;
   double time_ = 0;
   bool started_ = false;
 

@@ -65,14 +65,14 @@ std::vector<int> ids(const Model& model, std::initializer_list<const char*> name
 // horizontal so that it falls and the controller works. At every output time t >= delay the
 // recorded u is compared with the law applied to the recorded l_CE and dl_CE at t - delay (the
 // delay is 20 output intervals). Both sides interpolate the same accepted solution: the
-// controller by cubic Hermite of the accepted steps (y_n and dy_n from the integrator), the
+// controller by cubic Hermite of the accepted steps (l_CE and f's dl_CE there), the
 // record by CVODE's own polynomial and f(t, y(t)) at the interpolated state.
 // - kd = 0: only l_CE enters, and the two interpolants differ by less than the local error the
 //   tolerances allow, rtol |l_CE| + atol; the bound is kp / l_CEopt times that.
 // - kd = 1 s: dl_CE of a stiff muscle amplifies state differences (f at an interpolated state
 //   against the interpolant's derivative), so no a-priori bound is sharp; the test asserts that
 //   the difference falls at least 10x when the tolerances fall 100x (a wrong shift or a trial
-//   evaluation in the history would not converge). Measured: 1.7e-2 (1e-6), 4.6e-4 (1e-8).
+//   evaluation in the history would not converge). Measured: 1.2e-2 (1e-6), 2.3e-4 (1e-8).
 TEST(Controllers, DelayedLambdaCommandEqualsTheLawOnTheDelayedRecord) {
   const Model& model = bundled();
   const double delay = 0.02, dt = 1e-3;
