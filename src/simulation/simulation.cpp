@@ -42,10 +42,16 @@ Simulation::Simulation(const Model& model, const IntegratorSettings& settings,
       hook_ydot_(layout_.size),
       scratch_(layout_.size) {}
 
-void Simulation::evaluate(double t, const double* y, double* ydot) {
+void Simulation::evaluate(double t, const double* y, double* ydot, bool with_controllers) {
   data_.muscle_excitation = open_loop_;  // same size: no allocation
   if (schedule_) schedule_(t, data_.muscle_excitation);
-  evaluate_rhs(model_, data_, options_, t, y, ydot);
+  if (with_controllers) {
+    evaluate_rhs(model_, data_, options_, t, y, ydot);
+  } else {
+    RhsOptions open_loop = options_;
+    open_loop.controllers = nullptr;
+    evaluate_rhs(model_, data_, open_loop, t, y, ydot);
+  }
 }
 
 void Simulation::add_controller(std::shared_ptr<Controller> controller) {
@@ -69,9 +75,7 @@ void Simulation::add_controller(std::shared_ptr<Controller> controller) {
   // up to 0.24 m/s at rtol 1e-6). One right-hand side per step, controllers off (dl_CE does
   // not depend on u).
   integrator_.set_step_hook([this](double t, const double* y, const double*) {
-    options_.controllers = nullptr;
-    evaluate(t, y, hook_ydot_.data());
-    options_.controllers = &controllers_;
+    evaluate(t, y, hook_ydot_.data(), false);
     controllers_.accept_step(model_, t, y + layout_.lce, hook_ydot_.data() + layout_.lce, data_);
   });
   if (started_) reset(time_, y_);
@@ -117,9 +121,7 @@ void Simulation::reset(double t0, const Eigen::Ref<const Eigen::VectorXd>& y0) {
   started_ = true;
   if (options_.controllers) {
     // The controllers' history starts from l_CE and dl_CE at y0, which do not depend on u.
-    options_.controllers = nullptr;
-    evaluate(t0, y_.data(), scratch_.data());
-    options_.controllers = &controllers_;
+    evaluate(t0, y_.data(), scratch_.data(), false);
     controllers_.start(model_, t0, data_);
   }
   evaluate(t0, y_.data(), scratch_.data());  // stage results at y0

@@ -81,8 +81,9 @@ class Simulation {
   double time_ = 0;
   bool started_ = false;
 
-  // The right-hand side at (t, y): the open-loop stimulation, then the stages.
-  void evaluate(double t, const double* y, double* ydot);
+  // The right-hand side at (t, y): the open-loop stimulation, then the stages (the
+  // controllers' only if `with_controllers`; l_CE and dl_CE do not depend on them).
+  void evaluate(double t, const double* y, double* ydot, bool with_controllers = true);
 };
 
 }  // namespace allmin
