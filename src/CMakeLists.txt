@@ -26,6 +26,7 @@ add_library(allmin_lib
   controllers/lambda_controller.cpp
   controllers/reflex_controller.cpp
   controllers/controller_spec.cpp
+  loads/prescribed_loads.cpp
   simulation/rhs.cpp
   simulation/integrator.cpp
   simulation/simulation.cpp

@@ -1,14 +1,15 @@
 // The right-hand side dy/dt = f(t, y) of the whole model (seed eqs. 1-9), through the named
 // stages: kinematics -> muscle paths & moment arms -> muscles -> controllers -> activation ->
-// joint limits -> dynamics. Inputs besides t and y: the (open-loop) stimulation u in
-// data.muscle_excitation (the controllers replace the entries of the muscles they control),
-// external loads in
-// data.body_external_wrench (set by the caller; contact forces are added to them into
-// data.body_applied_wrench), and for a prescribed root its motion in data.root_*. One
+// joint limits -> dynamics. Inputs besides (t, y): the (open-loop) stimulation u in
+// data.muscle_excitation (controllers replace the entries of the muscles they control),
+// external loads in data.body_external_wrench (set by the caller; prescribed loads and contact
+// forces are added to them into data.body_applied_wrench), and for a prescribed root its
+// motion, either from options.root_motion at t or as the caller left it in data.root_*. One
 // evaluation, no allocation.
 #pragma once
 
 #include <Eigen/Core>
+#include <vector>
 
 #include "model/data.hpp"
 #include "simulation/state.hpp"
@@ -18,6 +19,8 @@ namespace allmin {
 struct ContactModel;
 struct ContactData;
 class ControllerSet;
+struct PrescribedLoad;
+class VehicleMotion;
 
 struct RhsOptions {
   bool muscles = true;       // muscle forces act (their states evolve either way)
@@ -26,6 +29,9 @@ struct RhsOptions {
   // pair, and the pair forces are written to *contact_data. Both or neither.
   const ContactModel* contacts = nullptr;
   ContactData* contact_data = nullptr;
+  // A prescribed root's motion (sets data.root_* at t), and prescribed loads on bodies.
+  const VehicleMotion* root_motion = nullptr;
+  const std::vector<PrescribedLoad>* loads = nullptr;
   // Muscle-level controllers (controllers/controller.hpp): the stage between muscle_forces and
   // activation_rates, at time t. Their delay history is fed by the caller (Simulation).
   ControllerSet* controllers = nullptr;
@@ -39,10 +45,5 @@ StateLayout state_layout(const Model& model, const RhsOptions& options);
 // the stimulation the muscles received in muscle_excitation).
 void evaluate_rhs(const Model& model, Data& data, const RhsOptions& options, double t,
                   const double* y, double* ydot);
-
-// The same for a right-hand side without time-dependent stages; throws std::logic_error when
-// options.controllers is set (they need t).
-void evaluate_rhs(const Model& model, Data& data, const RhsOptions& options, const double* y,
-                  double* ydot);
 
 }  // namespace allmin

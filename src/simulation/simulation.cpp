@@ -5,6 +5,7 @@
 #include <string>
 
 #include "multibody/kinematics.hpp"
+#include "multibody/root_motion.hpp"
 #include "muscles/muscle_path.hpp"
 
 namespace allmin {
@@ -90,6 +91,7 @@ Eigen::VectorXd Simulation::rest_state(const Eigen::Ref<const Eigen::VectorXd>& 
   Eigen::VectorXd y = Eigen::VectorXd::Zero(layout_.size);
   y.head(model_.nq) = q;
   Data data(model_);
+  if (options_.root_motion) options_.root_motion->apply(0, data);
   kinematics_position(model_, data, q);
   muscle_paths(model_, data);
   if (statuses) statuses->clear();

@@ -47,7 +47,7 @@ TEST(ControllerAllocation, NoneInTheRightHandSideOrPerAcceptedStep) {
     y[layout.gamma + m] = 0.01;
   }
   data.muscle_excitation.setConstant(0.01);
-  evaluate_rhs(model, data, {}, y.data(), ydot.data());
+  evaluate_rhs(model, data, {}, 0.0, y.data(), ydot.data());
   set.start(model, 0, data);
   RhsOptions options;
   options.controllers = &set;
