@@ -77,6 +77,7 @@ void Simulation::add_controller(std::shared_ptr<Controller> controller) {
   // not depend on u).
   integrator_.set_step_hook([this](double t, const double* y, const double*) {
     evaluate(t, y, hook_ydot_.data(), false);
+    ++history_evaluations_;
     controllers_.accept_step(model_, t, y + layout_.lce, hook_ydot_.data() + layout_.lce, data_);
   });
   if (started_) reset(time_, y_);
@@ -120,6 +121,7 @@ void Simulation::reset(double t0, const Eigen::Ref<const Eigen::VectorXd>& y0) {
   y_ = y0;
   time_ = t0;
   integrator_.reset(t0, y_);
+  history_evaluations_ = 0;
   started_ = true;
   if (options_.controllers) {
     // The controllers' history starts from l_CE and dl_CE at y0, which do not depend on u.
@@ -127,6 +129,12 @@ void Simulation::reset(double t0, const Eigen::Ref<const Eigen::VectorXd>& y0) {
     controllers_.start(model_, t0, data_);
   }
   evaluate(t0, y_.data(), scratch_.data());  // stage results at y0
+}
+
+IntegratorStats Simulation::stats() const {
+  IntegratorStats out = integrator_.stats();
+  out.rhs_evaluations += history_evaluations_;
+  return out;
 }
 
 const Eigen::VectorXd& Simulation::step(double dt) {

@@ -63,7 +63,9 @@ class Simulation {
 
   const Model& model() const { return model_; }
   Data& data() { return data_; }
-  IntegratorStats stats() const { return integrator_.stats(); }
+  // The integrator's counts since reset(); rhs_evaluations includes the one per accepted step
+  // that feeds the controllers' history.
+  IntegratorStats stats() const;
   const StateLayout& layout() const { return layout_; }
   const ContactData& contact_data() const { return contact_data_; }
 
@@ -77,7 +79,8 @@ class Simulation {
   Integrator integrator_;
   Schedule schedule_;
   ControllerSet controllers_;
-  double user_max_step_ = 0;  // the settings' max_step, before the delays limit it
+  double user_max_step_ = 0;      // the settings' max_step, before the delays limit it
+  long history_evaluations_ = 0;  // right-hand sides of the step hook since reset()
   Eigen::VectorXd open_loop_, y_, hook_ydot_, scratch_;
   double time_ = 0;
   bool started_ = false;
