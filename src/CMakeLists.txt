@@ -21,6 +21,11 @@ add_library(allmin_lib
   muscles/muscle_forces.cpp
   muscles/equilibrium.cpp
   contact/contact.cpp
+  controllers/delay_buffer.cpp
+  controllers/controller.cpp
+  controllers/lambda_controller.cpp
+  controllers/reflex_controller.cpp
+  controllers/controller_spec.cpp
   loads/prescribed_loads.cpp
   simulation/rhs.cpp
   simulation/integrator.cpp
@@ -29,6 +34,7 @@ add_library(allmin_lib
   simulation/simulation.cpp
   scenario/scenario.cpp
   scenario/run.cpp
+  scenario/controllers_section.cpp
 )
 set_target_properties(allmin_lib PROPERTIES OUTPUT_NAME allmin)
 target_include_directories(allmin_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

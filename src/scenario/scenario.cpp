@@ -14,6 +14,7 @@
 #include "model/model_error.hpp"
 #include "model/parse_model.hpp"
 #include "model/yaml_reader.hpp"
+#include "scenario/controllers_section.hpp"
 
 namespace allmin {
 namespace {
@@ -322,9 +323,10 @@ LoadedScenario load_scenario(const std::string& file) {
   const yaml::Reader reader(file);
   const YAML::Node root = yaml::load_file(file);
   if (!root.IsMap()) reader.fail(root, "(top level)", "a scenario file is a YAML mapping");
-  MapReader top(reader, root, "",
-                {"format", "description", "model", "root", "duration", "output_rate", "integrator",
-                 "forces", "initial", "stimulation", "contacts", "loads", "outputs"});
+  MapReader top(
+      reader, root, "",
+      {"format", "description", "model", "root", "duration", "output_rate", "integrator", "forces",
+       "initial", "stimulation", "contacts", "loads", "outputs", "controllers"});
   const YAML::Node format = top.required("format");
   if (reader.string(format, "format") != "allmin-scenario/1") {
     reader.fail(format, "format", "expected 'allmin-scenario/1'");
@@ -554,6 +556,9 @@ LoadedScenario load_scenario(const std::string& file) {
   }
   if (const YAML::Node n = present(top, "loads")) read_loads(reader, n, model, s);
   if (const YAML::Node n = present(top, "outputs")) read_outputs(reader, n, model, s);
+  if (const YAML::Node n = present(top, "controllers")) {
+    s.controllers = read_controllers(reader, n, "controllers", model, s.integrator);
+  }
   return {std::move(model), std::move(s)};
 }
 

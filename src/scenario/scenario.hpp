@@ -26,11 +26,15 @@
 //   loads: [{name: push, body: spine, point: [0, 0, 0.3], frame: world,
 //            force: {times: [0, 0.1], values: [[0, 0, 0], [50, 0, 0]]}, torque: [0, 0, 0]}]
 //   outputs: {paths: true, points: [{name: head, body: head, point: [0, 0, 0.1]}]}
+//   controllers:                       # muscle-level controllers (controllers_section.hpp)
+//     - {kind: lambda, muscles: [EF_r, EE_r], kp: 3, kd: 1, delay: 0.0, lambda: initial}
+//     - {kind: reflex, muscles: [FF_r], threshold: 0.05, delay: 0.025}
 #pragma once
 
 #include <string>
 
 #include "contact/contact.hpp"
+#include "controllers/controller_spec.hpp"
 #include "loads/prescribed_loads.hpp"
 #include "math/piecewise_linear.hpp"
 #include "model/model.hpp"
@@ -64,6 +68,7 @@ struct Scenario {
   std::vector<PrescribedLoad> loads;
   std::vector<TrackedPoint> points;
   bool write_paths = false;  // paths.csv: every muscle path point, world
+  std::vector<ControllerSpec> controllers;
 };
 
 struct LoadedScenario {

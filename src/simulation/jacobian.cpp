@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "controllers/controller.hpp"
 #include "multibody/applied_loads.hpp"
 #include "multibody/dynamics.hpp"
 #include "muscles/muscle_forces.hpp"
@@ -21,6 +22,8 @@ StructuredJacobian::StructuredJacobian(const Model& model, const RhsOptions& opt
   f0_.resize(layout_.size);
   f_.resize(layout_.size);
   lce0_.resize(nm);
+  excitation0_.resize(nm);
+  open_loop_excitation_.resize(nm);
   gamma0_.resize(nm);
   force0_.resize(nm);
   dlce0_.resize(nm);
@@ -54,7 +57,8 @@ std::vector<std::vector<int>> StructuredJacobian::local_blocks() const {
   return blocks;
 }
 
-int StructuredJacobian::evaluate(Data& data, const RhsFunction& rhs, double t, const double* y,
+int StructuredJacobian::evaluate(Data& data, const RhsFunction& rhs,
+                                 const ExcitationFunction& open_loop, double t, const double* y,
                                  double* jacobian) {
   const int n = layout_.size, nm = model_.nmuscle(), nv = model_.nv;
   Eigen::Map<Eigen::MatrixXd> J(jacobian, n, n);
@@ -72,6 +76,9 @@ int StructuredJacobian::evaluate(Data& data, const RhsFunction& rhs, double t, c
     force0_ = data.muscle_force;
     dlce0_ = data.muscle_dlce;
     dgamma0_ = data.muscle_dgamma;
+    excitation0_ = data.muscle_excitation;  // after the controllers
+    const bool rerun_controllers = options_.controllers && open_loop;
+    if (rerun_controllers) open_loop(t, open_loop_excitation_);
     if (options_.muscles) {
       // M^-1 (-dL_m/dq)^T: the skeleton's acceleration per newton of muscle m.
       for (int m = 0; m < nm; ++m) {
@@ -89,6 +96,15 @@ int StructuredJacobian::evaluate(Data& data, const RhsFunction& rhs, double t, c
       data.muscle_gamma = gamma0_;
       (lce ? data.muscle_lce : data.muscle_gamma) += step_.head(nm);
       muscle_forces(model_, data);
+      // As in evaluate_rhs: a muscle-level controller's u depends on its own muscle's l_CE and
+      // dl_CE (and delayed values), so it stays inside the muscle's block. It starts from the
+      // open-loop u (the hybrid controller adds to it).
+      if (rerun_controllers) {
+        data.muscle_excitation = open_loop_excitation_;
+        options_.controllers->apply(model_, t, data);
+      } else {
+        data.muscle_excitation = excitation0_;
+      }
       activation_rates(model_, data);
       for (int m = 0; m < nm; ++m) {
         const int col = (lce ? layout_.lce : layout_.gamma) + m;

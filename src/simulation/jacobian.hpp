@@ -16,6 +16,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <functional>
 #include <vector>
 
 #include "contact/contact.hpp"
@@ -27,17 +28,24 @@ namespace allmin {
 
 class StructuredJacobian {
  public:
-  // `options` as for evaluate_rhs (contacts included); both must outlive this object.
+  // `options` as for evaluate_rhs (contacts, controllers); `model` and `options` must outlive
+  // this object, which reads `options` at every evaluation.
   StructuredJacobian(const Model& model, const RhsOptions& options);
 
   // The state groups that couple only to q and qd: {l_CE_m, gamma_m} per muscle, the three
   // anchor coordinates per contact pair.
   std::vector<std::vector<int>> local_blocks() const;
 
+  // Writes the stimulation u at t before any controller acts (what `rhs` starts from).
+  using ExcitationFunction = std::function<void(double t, Eigen::VectorXd& u)>;
+
   // J at (t, y) into `jacobian` (column-major, size x size). `rhs(t, y, ydot)` must be the
   // right-hand side with its inputs (stimulation, loads) at t, evaluating evaluate_rhs on
-  // `data`. Leaves `data` at an arbitrary perturbed state. Returns the number of rhs calls.
-  int evaluate(Data& data, const RhsFunction& rhs, double t, const double* y, double* jacobian);
+  // `data`. With controllers in the options, `open_loop` lets the muscle columns re-run them
+  // from the open-loop u (a controller may add to it); without it, u is held at the value
+  // rhs left. Leaves `data` at an arbitrary perturbed state. Returns the number of rhs calls.
+  int evaluate(Data& data, const RhsFunction& rhs, const ExcitationFunction& open_loop, double t,
+               const double* y, double* jacobian);
 
   // The forward-difference step for state i at value y: sqrt(eps) max(|y|, typical size of
   // the state), exact in binary (typical: 1 rad, rad/s or m; l_CEopt; 0.1 for gamma).
@@ -45,12 +53,13 @@ class StructuredJacobian {
 
  private:
   const Model& model_;
-  RhsOptions options_;
+  const RhsOptions& options_;  // the caller's: controllers added later take part
   StateLayout layout_;
   ContactData contact_scratch_;
   // Workspace (no allocation in evaluate).
   Eigen::VectorXd y_, f0_, f_;
   Eigen::VectorXd lce0_, gamma0_, force0_, dlce0_, dgamma0_, step_;
+  Eigen::VectorXd excitation0_, open_loop_excitation_;
   Eigen::MatrixXd skeleton_response_;  // M^-1 (-dL/dq)^T, nv x nmuscle
   Eigen::VectorXd tau_;
   std::vector<Vec3> contact_force0_;

@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 
 #include "contact/contact.hpp"
+#include "controllers/controller.hpp"
 #include "joint_limits/joint_limits.hpp"
 #include "loads/prescribed_loads.hpp"
 #include "multibody/dynamics.hpp"
@@ -39,6 +40,8 @@ void evaluate_rhs(const Model& model, Data& data, const RhsOptions& options, dou
     muscle_paths(model, data);
     muscle_velocities(model, data, qd);
     muscle_forces(model, data);
+    // Controllers need l_CE and dl_CE (muscle_forces) and set the u activation_rates reads.
+    if (options.controllers) options.controllers->apply(model, t, data);
     activation_rates(model, data);
     if (options.muscles) {
       muscle_generalized_forces(model, data);

@@ -1,10 +1,11 @@
 // The right-hand side dy/dt = f(t, y) of the whole model (seed eqs. 1-9), through the named
-// stages: kinematics -> muscle paths & moment arms -> muscles & activation -> joint limits ->
-// dynamics. Inputs besides (t, y): the stimulation u in data.muscle_excitation, external loads in
-// data.body_external_wrench (set by the caller; prescribed loads and contact forces are added
-// to them into data.body_applied_wrench), and for a prescribed root its motion, either from
-// options.root_motion at t or as the caller left it in data.root_*. One evaluation, no
-// allocation.
+// stages: kinematics -> muscle paths & moment arms -> muscles -> controllers -> activation ->
+// joint limits -> dynamics. Inputs besides (t, y): the (open-loop) stimulation u in
+// data.muscle_excitation (controllers replace the entries of the muscles they control),
+// external loads in data.body_external_wrench (set by the caller; prescribed loads and contact
+// forces are added to them into data.body_applied_wrench), and for a prescribed root its
+// motion, either from options.root_motion at t or as the caller left it in data.root_*. One
+// evaluation, no allocation.
 #pragma once
 
 #include <Eigen/Core>
@@ -17,6 +18,7 @@ namespace allmin {
 
 struct ContactModel;
 struct ContactData;
+class ControllerSet;
 struct PrescribedLoad;
 class VehicleMotion;
 
@@ -30,13 +32,17 @@ struct RhsOptions {
   // A prescribed root's motion (sets data.root_* at t), and prescribed loads on bodies.
   const VehicleMotion* root_motion = nullptr;
   const std::vector<PrescribedLoad>* loads = nullptr;
+  // Muscle-level controllers (controllers/controller.hpp): the stage between muscle_forces and
+  // activation_rates, at time t. Their delay history is fed by the caller (Simulation).
+  ControllerSet* controllers = nullptr;
 };
 
 // The state layout for a model with these options (contact anchors at the end).
 StateLayout state_layout(const Model& model, const RhsOptions& options);
 
 // Evaluates ydot = f(t, y). y and ydot have state_layout(model, options).size entries. Leaves every
-// stage's results for state y in `data` (muscle forces, joint-limit forces, accelerations).
+// stage's results for state y in `data` (muscle forces, joint-limit forces, accelerations, and
+// the stimulation the muscles received in muscle_excitation).
 void evaluate_rhs(const Model& model, Data& data, const RhsOptions& options, double t,
                   const double* y, double* ydot);
 

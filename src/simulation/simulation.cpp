@@ -38,22 +38,64 @@ Simulation::Simulation(const Model& model, const IntegratorSettings& settings,
           layout_.size, [this](double t, const double* y, double* ydot) { evaluate(t, y, ydot); },
           settings, [this](int i) { return state_name(model_, i); }),
       jacobian_(model_, options_),
+      user_max_step_(settings.max_step),
+      open_loop_(Eigen::VectorXd::Zero(model.nmuscle())),
       y_(Eigen::VectorXd::Zero(layout_.size)),
+      hook_ydot_(layout_.size),
       scratch_(layout_.size) {
   // The Newton matrix from the model's structure (jacobian.hpp, block_schur_solver.hpp).
   JacobianSupport support;
   support.local_blocks = jacobian_.local_blocks();
   support.evaluate = [this](double t, const double* y, const double*, double* jacobian) {
     return jacobian_.evaluate(
-        data_, [this](double tt, const double* yy, double* ydot) { evaluate(tt, yy, ydot); }, t, y,
-        jacobian);
+        data_, [this](double tt, const double* yy, double* ydot) { evaluate(tt, yy, ydot); },
+        [this](double tt, Eigen::VectorXd& u) {
+          u = open_loop_;  // as evaluate() starts
+          if (schedule_) schedule_(tt, u);
+        },
+        t, y, jacobian);
   };
   integrator_.set_jacobian(std::move(support));
 }
 
-void Simulation::evaluate(double t, const double* y, double* ydot) {
+void Simulation::evaluate(double t, const double* y, double* ydot, bool with_controllers) {
+  data_.muscle_excitation = open_loop_;  // same size: no allocation
   if (schedule_) schedule_(t, data_.muscle_excitation);
-  evaluate_rhs(model_, data_, options_, t, y, ydot);
+  if (with_controllers) {
+    evaluate_rhs(model_, data_, options_, t, y, ydot);
+  } else {
+    RhsOptions open_loop = options_;
+    open_loop.controllers = nullptr;
+    evaluate_rhs(model_, data_, open_loop, t, y, ydot);
+  }
+}
+
+void Simulation::add_controller(std::shared_ptr<Controller> controller) {
+  const double delay = controller ? controller->delay() : 0;
+  const IntegratorSettings& settings = integrator_.settings();
+  if (settings.kind == IntegratorKind::fixed_step && delay > 0 && settings.fixed_step > delay) {
+    throw std::invalid_argument(
+        "a controller delay of " + std::to_string(delay) + " s is shorter than the fixed step " +
+        std::to_string(settings.fixed_step) + " s: delayed signals must come from accepted steps");
+  }
+  controllers_.add(model_, std::move(controller));
+  options_.controllers = &controllers_;
+  // Steps no longer than the shortest delay: then t - delay never lies past the last
+  // accepted step when the integrator evaluates f at t.
+  const double limit = controllers_.min_positive_delay();
+  double max_step = user_max_step_;
+  if (limit > 0 && (max_step == 0 || limit < max_step)) max_step = limit;
+  integrator_.set_max_step(max_step);
+  // The history gets dl_CE = f(t, y) at each accepted state, what an undelayed controller sees
+  // there, rather than the interpolant's derivative (for BDF that differs on stiff tendons by
+  // up to 0.24 m/s at rtol 1e-6). One right-hand side per step, controllers off (dl_CE does
+  // not depend on u).
+  integrator_.set_step_hook([this](double t, const double* y, const double*) {
+    evaluate(t, y, hook_ydot_.data(), false);
+    ++history_evaluations_;
+    controllers_.accept_step(model_, t, y + layout_.lce, hook_ydot_.data() + layout_.lce, data_);
+  });
+  if (started_) reset(time_, y_);
 }
 
 Eigen::VectorXd Simulation::rest_state(const Eigen::Ref<const Eigen::VectorXd>& q, double gamma,
@@ -94,9 +136,20 @@ void Simulation::reset(double t0, const Eigen::Ref<const Eigen::VectorXd>& y0) {
   y_ = y0;
   time_ = t0;
   integrator_.reset(t0, y_);
+  history_evaluations_ = 0;
   started_ = true;
-  if (schedule_) schedule_(t0, data_.muscle_excitation);
-  evaluate_rhs(model_, data_, options_, t0, y_.data(), scratch_.data());  // stage results at y0
+  if (options_.controllers) {
+    // The controllers' history starts from l_CE and dl_CE at y0, which do not depend on u.
+    evaluate(t0, y_.data(), scratch_.data(), false);
+    controllers_.start(model_, t0, data_);
+  }
+  evaluate(t0, y_.data(), scratch_.data());  // stage results at y0
+}
+
+IntegratorStats Simulation::stats() const {
+  IntegratorStats out = integrator_.stats();
+  out.rhs_evaluations += history_evaluations_;
+  return out;
 }
 
 const Eigen::VectorXd& Simulation::step(double dt) {
@@ -116,8 +169,7 @@ const Eigen::VectorXd& Simulation::advance_to(double t) {
   time_ = t;
   // The integrator's last evaluation may lie past t; evaluate once at (t, y) so that data()
   // and contact_data() describe the returned state.
-  if (schedule_) schedule_(t, data_.muscle_excitation);
-  evaluate_rhs(model_, data_, options_, t, y_.data(), scratch_.data());
+  evaluate(t, y_.data(), scratch_.data());
   return y_;
 }
 

@@ -154,7 +154,7 @@ TEST(StructuredJacobian, MatchesDifferenceQuotients) {
     };
     StructuredJacobian structured(c.model, options);
     Eigen::MatrixXd J(n, n);
-    EXPECT_EQ(structured.evaluate(data, rhs, c.t, c.y.data(), J.data()),
+    EXPECT_EQ(structured.evaluate(data, rhs, {}, c.t, c.y.data(), J.data()),
               1 + c.model.nq + c.model.nv);
     if (!c.contacts.pairs.empty()) {
       // The case must exercise contact forces.
