@@ -11,6 +11,8 @@
 #include <memory>
 #include <random>
 
+#include "controllers/controller.hpp"
+#include "controllers/lambda_controller.hpp"
 #include "model/load_model.hpp"
 #include "multibody/root_motion.hpp"
 #include "scenario/run.hpp"
@@ -225,6 +227,75 @@ std::vector<VecX> scenario_angles(const LoadedScenario& loaded, const Integrator
     out.push_back(q);
   }
   return out;
+}
+
+// With hybrid lambda controllers (delay 0) on the right elbow's muscles: u_m then depends on
+// the muscle's own l_CE and dl_CE, so the gamma rows gain l_CE, q and qd entries, and the
+// hybrid law adds the open-loop u, which the Jacobian must start from each time. The gamma
+// rows of the controlled muscles against central differences, with the bound of
+// MatchesDifferenceQuotients.
+TEST(StructuredJacobian, MatchesDifferenceQuotientsWithControllers) {
+  const Model model = load_model(bundled_model_path());
+  Simulation sim(model);
+  std::mt19937 rng(4);
+  const VecX y0 = perturbed_state(sim, sim.rest_state(VecX::Zero(model.nq), 0.2), rng);
+  const StateLayout layout(model);
+  const std::vector<int> muscles = {model.muscle_id("EF_r"), model.muscle_id("EE_r")};
+  // lambda below l_CE and dlambda at dl_CE: unsaturated commands at y0, whose derivatives
+  // include both gains.
+  Data plain(model);
+  VecX rates(layout.size);
+  evaluate_rhs(model, plain, {}, 0, y0.data(), rates.data());
+  std::vector<LambdaParameters> gains(muscles.size());
+  for (size_t i = 0; i < muscles.size(); ++i) {
+    gains[i].lambda = 0.97 * y0[layout.lce + muscles[i]];
+    gains[i].dlambda = rates[layout.lce + muscles[i]];
+  }
+  ControllerSet controllers;
+  controllers.add(model, std::make_shared<LambdaController>(muscles, gains, 0.0, true));
+  RhsOptions options;
+  options.controllers = &controllers;
+  Data data(model);
+  const auto open_loop = [](double, Eigen::VectorXd& u) { u.setConstant(0.3); };
+  const RhsFunction rhs = [&](double t, const double* y, double* ydot) {
+    open_loop(t, data.muscle_excitation);
+    evaluate_rhs(model, data, options, t, y, ydot);
+  };
+  const int n = layout.size;
+  VecX f0(n), fp(n), fm(n), y = y0;
+  rhs(0, y.data(), f0.data());
+  controllers.start(model, 0, data);
+  StructuredJacobian structured(model, options);
+  Eigen::MatrixXd J(n, n);
+  structured.evaluate(data, rhs, open_loop, 0, y0.data(), J.data());
+  rhs(0, y.data(), f0.data());
+  int active = 0;
+  for (int m : muscles) active += data.muscle_excitation[m] > 0.3 && data.muscle_excitation[m] < 1;
+  EXPECT_EQ(active, 2);  // both controllers add to u, unsaturated
+  for (int j = 0; j < n; ++j) {
+    const double scale = std::max(std::abs(y0[j]), 1e-2);
+    const double hc = std::cbrt(std::numeric_limits<double>::epsilon()) * scale;
+    const double hf = structured.difference_step(j, y0[j]);
+    y[j] = y0[j] + hc;
+    rhs(0, y.data(), fp.data());
+    y[j] = y0[j] - hc;
+    rhs(0, y.data(), fm.data());
+    const VecX central = (fp - fm) / (2 * hc);
+    y[j] = y0[j] + hf;
+    rhs(0, y.data(), fp.data());
+    y[j] = y0[j];
+    const VecX forward = (fp - f0) / hf;
+    for (int m : muscles) {
+      const int row = layout.gamma + m;
+      const double bound =
+          4 * std::abs(forward[row] - central[row]) + 1e-5 * central.cwiseAbs().maxCoeff() + 1e-12;
+      EXPECT_LE(std::abs(J(row, j) - central[row]), bound)
+          << state_name(model, row) << " / " << state_name(model, j) << ": structured " << J(row, j)
+          << ", central " << central[row];
+    }
+  }
+  // The controllers' own muscle entry is there (not held at zero).
+  EXPECT_LT(J(layout.gamma + muscles[0], layout.lce + muscles[0]), -1.0);
 }
 
 // Braking (scenarios/braking.yaml: prescribed root, planes in the vehicle frame, ellipsoids,
