@@ -19,7 +19,8 @@
 namespace allmin::bench {
 namespace {
 
-const char* const kScenarios[] = {"arm-flexion", "braking", "relaxed-sitting"};
+const char* const kScenarios[] = {"arm-flexion", "braking", "braking-passive", "relaxed-sitting",
+                                  "forearm-lambda-hold"};
 
 const LoadedScenario& scenario(int index) {
   static std::vector<LoadedScenario> loaded = [] {
@@ -57,14 +58,14 @@ void BM_Scenario(benchmark::State& state) {
   state.counters["rhs"] = static_cast<double>(summary.rhs_evaluations);
 }
 BENCHMARK(BM_Scenario)
-    ->ArgsProduct({{0, 1, 2}, {0, 1}})
+    ->ArgsProduct({{0, 1, 2, 3, 4}, {0, 1}})
     ->Unit(benchmark::kMillisecond)
     ->MeasureProcessCPUTime()
     ->UseRealTime();
 
-// The braking run's states every 10 ms, with its simulation set-up, for the stage timings.
+// The passive braking run's states every 10 ms, with its simulation set-up, for the stage timings.
 struct BrakingStates {
-  const LoadedScenario& loaded = scenario(1);
+  const LoadedScenario& loaded = scenario(2);  // braking-passive
   VehicleMotion vehicle{loaded.scenario.vehicle_motion, loaded.model.root_rotation,
                         loaded.model.root_position};
   std::vector<VecX> y;

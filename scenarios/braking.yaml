@@ -1,10 +1,15 @@
-# braking: a belted, seated occupant in a car that brakes at 1 g for 0.5 s (passive muscles).
+# braking: a belted, seated occupant in a car that brakes at 1 g for 0.5 s, holding the trunk
+# and the head by equilibrium-point (lambda) control of the lumbar and cervical muscles.
 # The pelvis rides on the vehicle (prescribed root: a lap belt holds it to the seat); the trunk
 # rests against the backrest, the thighs on the seat cushion and the feet on the floor, all
-# planes of the vehicle. The muscles keep a low stimulation (0.01); nothing reacts. The summary
-# reports the head's excursion in the vehicle frame (x forward).
+# planes of the vehicle. Every muscle keeps a low open-loop stimulation (0.01); the eight spine
+# muscles are lambda-controlled with lambda = their initial CE lengths (the posture they hold)
+# and the gains of the LS-DYNA muscle material's demo (k_p = 3, k_d = 1 s, no delay;
+# Martynenko et al. 2018, ../shared/reference/muscle-model.md section 4). The same occupant
+# with passive muscles is braking-passive.yaml. The summary reports the head's excursion in the
+# vehicle frame (x forward).
 format: allmin-scenario/1
-description: seated occupant, vehicle braking at 1 g for 0.5 s, passive muscles
+description: seated occupant, vehicle braking at 1 g for 0.5 s, lambda-controlled trunk and neck
 model: bundled
 root:
   mode: prescribed
@@ -61,6 +66,13 @@ contacts:
     - {sphere: toe_r, plane: floor, stiffness: 1.0e6}
     - {sphere: heel_l, plane: floor, stiffness: 1.0e6}
     - {sphere: toe_l, plane: floor, stiffness: 1.0e6}
+controllers:
+  - kind: lambda
+    muscles: [LSF, LSSBL, LSSBR, LSE, CSF, CSSBL, CSSBR, CSE]
+    kp: 3                    # dimensionless
+    kd: 1                    # s
+    delay: 0.0               # s
+    lambda: initial
 outputs:
   points:
     - {name: head, body: head, point: [0, 0, 0.12]}

@@ -34,11 +34,24 @@ def model():
 @pytest.fixture(scope="module")
 def braking(cli, tmp_path_factory):
     out = tmp_path_factory.mktemp("braking")
-    result = run(cli, "simulate", str(SCENARIOS / "braking.yaml"), "-o", str(out))
+    result = run(cli, "simulate", str(SCENARIOS / "braking-passive.yaml"), "-o", str(out))
     return result, out
 
 
-def test_braking_throws_the_head_forward_in_the_vehicle(braking):
+def test_lambda_control_holds_the_braking_occupant_upright(cli, braking, tmp_path):
+    out = tmp_path / "lambda"
+    result = run(cli, "simulate", str(SCENARIOS / "braking.yaml"), "-o", str(out))
+    assert result.returncode == 0, result.stderr
+    controlled = json.loads((out / "summary.json").read_text())["points"]["head"]
+    passive = json.loads((braking[1] / "summary.json").read_text())["points"]["head"]
+    # The spine muscles, driven by their stretch, keep the head within a fraction of the
+    # passive excursion (2 cm against 22 cm on 2026-12-13; asserted: under half).
+    assert controlled["max_displacement"][0] < 0.5 * passive["max_displacement"][0]
+    header, data = read_csv(out / "results.csv")
+    assert data[:, header.index("u/LSE")].max() > 0.1  # the extensor was driven
+
+
+def test_braking_throws_the_passive_head_forward_in_the_vehicle(braking):
     result, out = braking
     assert result.returncode == 0, result.stderr
     assert "point head (vehicle frame)" in result.stdout

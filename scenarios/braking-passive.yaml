@@ -1,0 +1,67 @@
+# braking-passive: a belted, seated occupant in a car that brakes at 1 g for 0.5 s (passive
+# muscles; braking.yaml is the same occupant with lambda-controlled trunk and neck).
+# The pelvis rides on the vehicle (prescribed root: a lap belt holds it to the seat); the trunk
+# rests against the backrest, the thighs on the seat cushion and the feet on the floor, all
+# planes of the vehicle. The muscles keep a low stimulation (0.01); nothing reacts. The summary
+# reports the head's excursion in the vehicle frame (x forward).
+format: allmin-scenario/1
+description: seated occupant, vehicle braking at 1 g for 0.5 s, passive muscles
+model: bundled
+root:
+  mode: prescribed
+  position: [0, 0, 0.5200]   # hip-centre midpoint 0.52 m above the vehicle floor (z = 0)
+  rpy: [0, -10, 0]           # pelvis and trunk reclined 10 deg against the backrest
+  motion:                    # vehicle: 50 km/h, 1 g deceleration from 0.1 s to 0.6 s (20 ms ramps)
+    times: [0, 0.10, 0.12, 0.58, 0.60]
+    acceleration: [[0, 0, 0], [0, 0, 0], [-9.81, 0, 0], [-9.81, 0, 0], [0, 0, 0]]
+    velocity: [13.89, 0, 0]
+duration: 0.8
+output_rate: 200
+integrator: {kind: cvode_bdf, rtol: 1.0e-6, atol: 1.0e-8}
+initial:
+  posture:                   # seated: thighs horizontal, shanks vertical, feet flat
+    hip_r_flex_ext: -80
+    hip_l_flex_ext: -80
+    knee_r_flex_ext: 90
+    knee_l_flex_ext: 90
+    ankle_r_flex_ext: 0
+    ankle_l_flex_ext: 0
+    elbow_r_flex_ext: -60
+    elbow_l_flex_ext: -60
+    shoulder_r_flex_ext: -20
+    shoulder_l_flex_ext: -20
+  gamma: 0.01
+stimulation: {default: 0.01}
+contacts:
+  planes:
+    # Initial penetrations near the static ones: floor 0.8 mm (hard, k = 1e6; ~22 N per sphere),
+    # cushion 7 mm (soft, k = 1e5; ~60 N per sphere, the thighs' weight), backrest (reclined
+    # 10 deg) 2 mm.
+    - {name: floor, point: [0, 0, 0.0022], normal: [0, 0, 1], frame: vehicle}
+    - {name: cushion, point: [0, 0, 0.437], normal: [0, 0, 1], frame: vehicle}
+    - {name: backrest, point: [-0.00758, 0, -0.00134], normal: [0.9848, 0, 0.1736], frame: vehicle}
+  spheres:
+    - {name: thigh_r_mid, body: thigh_r, center: [-0.035, 0, -0.15], radius: 0.055}
+    - {name: thigh_r_knee, body: thigh_r, center: [-0.035, 0, -0.32], radius: 0.055}
+    - {name: thigh_l_mid, body: thigh_l, center: [-0.035, 0, -0.15], radius: 0.055}
+    - {name: thigh_l_knee, body: thigh_l, center: [-0.035, 0, -0.32], radius: 0.055}
+    - {name: back_low, body: spine, center: [-0.05, 0, 0.10], radii: [0.05, 0.15, 0.06]}
+    - {name: back_high, body: spine, center: [-0.05, 0, 0.32], radii: [0.05, 0.15, 0.06]}
+    - {name: heel_r, body: foot_r, center: [-0.03, 0, -0.04], radius: 0.03}
+    - {name: toe_r, body: foot_r, center: [0.15, 0, -0.04], radius: 0.03}
+    - {name: heel_l, body: foot_l, center: [-0.03, 0, -0.04], radius: 0.03}
+    - {name: toe_l, body: foot_l, center: [0.15, 0, -0.04], radius: 0.03}
+  pairs:
+    - {sphere: thigh_r_mid, plane: cushion}
+    - {sphere: thigh_r_knee, plane: cushion}
+    - {sphere: thigh_l_mid, plane: cushion}
+    - {sphere: thigh_l_knee, plane: cushion}
+    - {sphere: back_low, plane: backrest}
+    - {sphere: back_high, plane: backrest}
+    - {sphere: heel_r, plane: floor, stiffness: 1.0e6}
+    - {sphere: toe_r, plane: floor, stiffness: 1.0e6}
+    - {sphere: heel_l, plane: floor, stiffness: 1.0e6}
+    - {sphere: toe_l, plane: floor, stiffness: 1.0e6}
+outputs:
+  points:
+    - {name: head, body: head, point: [0, 0, 0.12]}
