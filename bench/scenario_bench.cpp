@@ -19,7 +19,8 @@
 namespace allmin::bench {
 namespace {
 
-const char* const kScenarios[] = {"arm-flexion", "braking", "relaxed-sitting"};
+const char* const kScenarios[] = {"arm-flexion", "braking", "braking-passive", "relaxed-sitting",
+                                  "forearm-lambda-hold"};
 
 const LoadedScenario& scenario(int index) {
   static std::vector<LoadedScenario> loaded = [] {
@@ -57,17 +58,18 @@ void BM_Scenario(benchmark::State& state) {
   state.counters["rhs"] = static_cast<double>(summary.rhs_evaluations);
 }
 BENCHMARK(BM_Scenario)
-    ->ArgsProduct({{0, 1, 2}, {0, 1}})
+    ->ArgsProduct({{0, 1, 2, 3, 4}, {0, 1}})
     ->Unit(benchmark::kMillisecond)
     ->MeasureProcessCPUTime()
     ->UseRealTime();
 
-// The braking scenario with the Newton-matrix variants, in one run so that they compare as
-// ratios. Args = {jacobian (0 difference quotients, 1 structured), linear solver (0 dense,
-// 1 Schur), tolerances (0: the scenario's rtol 1e-6, atol 1e-8; 1: rtol 1e-5, atol 1e-7,
-// BDF order <= 2)}.
+// Braking with the Newton-matrix variants, in one run so that they compare as ratios.
+// Args = {jacobian (0 difference quotients, 1 structured), linear solver (0 dense, 1 Schur),
+// tolerances (0: the scenario's rtol 1e-6, atol 1e-8; 1: rtol 1e-5, atol 1e-7, BDF order
+// <= 2), scenario (2 braking-passive, 1 braking with lambda-controlled spine muscles)}.
 void BM_BrakingNewton(benchmark::State& state) {
-  const LoadedScenario& loaded = scenario(1);
+  const LoadedScenario& loaded = scenario(static_cast<int>(state.range(3)));
+  state.SetLabel(kScenarios[state.range(3)]);
   Scenario s = loaded.scenario;
   s.integrator.jacobian = static_cast<JacobianMethod>(state.range(0));
   s.integrator.linear_solver = static_cast<LinearSolverKind>(state.range(1));
@@ -92,18 +94,21 @@ void BM_BrakingNewton(benchmark::State& state) {
   state.counters["rhs"] = static_cast<double>(summary.rhs_evaluations);
 }
 BENCHMARK(BM_BrakingNewton)
-    ->Args({0, 0, 0})
-    ->Args({0, 1, 0})
-    ->Args({1, 0, 0})
-    ->Args({1, 1, 0})
-    ->Args({1, 1, 1})
+    ->Args({0, 0, 0, 2})
+    ->Args({0, 1, 0, 2})
+    ->Args({1, 0, 0, 2})
+    ->Args({1, 1, 0, 2})
+    ->Args({1, 1, 1, 2})
+    ->Args({0, 0, 0, 1})
+    ->Args({1, 1, 0, 1})
+    ->Args({1, 1, 1, 1})
     ->Unit(benchmark::kMillisecond)
     ->MeasureProcessCPUTime()
     ->UseRealTime();
 
-// The braking run's states every 10 ms, with its simulation set-up, for the stage timings.
+// The passive braking run's states every 10 ms, with its simulation set-up, for the stage timings.
 struct BrakingStates {
-  const LoadedScenario& loaded = scenario(1);
+  const LoadedScenario& loaded = scenario(2);  // braking-passive
   VehicleMotion vehicle{loaded.scenario.vehicle_motion, loaded.model.root_rotation,
                         loaded.model.root_position};
   std::vector<VecX> y;

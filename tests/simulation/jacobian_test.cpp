@@ -107,9 +107,10 @@ std::vector<JacobianCase> jacobian_cases() {
     cases.push_back(std::move(c));
   }
   {
-    // Braking at 0.3 s (decelerating): prescribed root, planes in the vehicle frame, ellipsoids;
-    // its initial state presses the spheres into their planes.
-    LoadedScenario loaded = load_scenario(std::string(ALLMIN_SCENARIO_DIR) + "/braking.yaml");
+    // Passive braking at 0.3 s (decelerating): prescribed root, planes in the vehicle frame,
+    // ellipsoids; its initial state presses the spheres into their planes.
+    LoadedScenario loaded =
+        load_scenario(std::string(ALLMIN_SCENARIO_DIR) + "/braking-passive.yaml");
     JacobianCase c{loaded.model, loaded.scenario.contacts, {}, {}, 0.3};
     c.vehicle = std::make_shared<VehicleMotion>(loaded.scenario.vehicle_motion,
                                                 c.model.root_rotation, c.model.root_position);
@@ -298,14 +299,15 @@ TEST(StructuredJacobian, MatchesDifferenceQuotientsWithControllers) {
   EXPECT_LT(J(layout.gamma + muscles[0], layout.lce + muscles[0]), -1.0);
 }
 
-// Braking (scenarios/braking.yaml: prescribed root, planes in the vehicle frame, ellipsoids,
-// ten contacts) with the structured Jacobian and Schur solver against CVODE's difference
-// quotients and dense LU, both at the scenario's tolerances (rtol 1e-6, atol 1e-8). They must
-// agree to the 1e-3 rad target. Against a reference at 1e-9 they were 6.2e-4 and
+// Passive braking (scenarios/braking-passive.yaml: prescribed root, planes in the vehicle frame,
+// ellipsoids, ten contacts) with the structured Jacobian and Schur solver against CVODE's
+// difference quotients and dense LU, both at the scenario's tolerances (rtol 1e-6, atol 1e-8). They
+// must agree to the 1e-3 rad target. Against a reference at 1e-9 they were 6.2e-4 and
 // 7.7e-5 rad off when this was written (both in the neck, which amplifies rounding-level
 // differences: docs/simulation.md), and 6.3e-4 rad apart.
 TEST(StructuredJacobian, BrakingAgreesWithDifferenceQuotients) {
-  const LoadedScenario loaded = load_scenario(std::string(ALLMIN_SCENARIO_DIR) + "/braking.yaml");
+  const LoadedScenario loaded =
+      load_scenario(std::string(ALLMIN_SCENARIO_DIR) + "/braking-passive.yaml");
   IntegratorSettings old_default = loaded.scenario.integrator;
   old_default.jacobian = JacobianMethod::difference_quotient;
   old_default.linear_solver = LinearSolverKind::dense;
@@ -380,19 +382,20 @@ TEST(Integrator, PerStateToleranceMatchesScalar) {
 }
 
 // Exploration for docs/simulation.md: the maximum joint-angle error of candidate settings on
-// a scenario (ALLMIN_EXPLORE_SCENARIO, default braking) against rtol = atol = 1e-9, with
+// a scenario (ALLMIN_EXPLORE_SCENARIO, default braking-passive) against rtol = atol = 1e-9, with
 // counts and wall time. It prints and asserts nothing, so it is disabled; run it with
 // --gtest_also_run_disabled_tests --gtest_filter='*Explore*'.
 TEST(StructuredJacobian, DISABLED_ExploreSettings) {
   std::setvbuf(stdout, nullptr, _IONBF, 0);
   const char* name = std::getenv("ALLMIN_EXPLORE_SCENARIO");
-  const LoadedScenario loaded =
-      load_scenario(std::string(ALLMIN_SCENARIO_DIR) + "/" + (name ? name : "braking") + ".yaml");
+  const LoadedScenario loaded = load_scenario(std::string(ALLMIN_SCENARIO_DIR) + "/" +
+                                              (name ? name : "braking-passive") + ".yaml");
   IntegratorSettings tight;
   tight.rtol = tight.atol = 1e-9;
   RunSummary summary;
   // The reference is slow (~65 s for braking): cached in /tmp between explorations.
-  const std::string cache = std::string("/tmp/allmin_reference_") + (name ? name : "braking");
+  const std::string cache =
+      std::string("/tmp/allmin_reference_") + (name ? name : "braking-passive");
   std::vector<VecX> reference;
   if (FILE* f = std::fopen(cache.c_str(), "rb")) {
     int rows = 0, cols = 0;
