@@ -7,6 +7,9 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
+#include <functional>
+#include <iterator>
 #include <limits>
 #include <memory>
 #include <random>
@@ -394,8 +397,12 @@ TEST(StructuredJacobian, DISABLED_ExploreSettings) {
   tight.rtol = tight.atol = 1e-9;
   RunSummary summary;
   // The reference is slow (~65 s for braking): cached in /tmp between explorations.
+  // Keyed by the scenario text, so that an edited scenario is not compared with a stale one.
+  std::ifstream file(std::string(ALLMIN_SCENARIO_DIR) + "/" + (name ? name : "braking-passive") +
+                     ".yaml");
+  const std::string text((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
   const std::string cache =
-      std::string("/tmp/allmin_reference_") + (name ? name : "braking-passive");
+      "/tmp/allmin_reference_" + std::to_string(std::hash<std::string>{}(text));
   std::vector<VecX> reference;
   if (FILE* f = std::fopen(cache.c_str(), "rb")) {
     int rows = 0, cols = 0;
