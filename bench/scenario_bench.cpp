@@ -19,8 +19,9 @@
 namespace allmin::bench {
 namespace {
 
-const char* const kScenarios[] = {"arm-flexion", "braking", "braking-passive", "relaxed-sitting",
-                                  "forearm-lambda-hold"};
+const char* const kScenarios[] = {"arm-flexion",         "braking",
+                                  "braking-passive",     "relaxed-sitting",
+                                  "forearm-lambda-hold", "standing"};
 
 const LoadedScenario& scenario(int index) {
   static std::vector<LoadedScenario> loaded = [] {
@@ -58,7 +59,7 @@ void BM_Scenario(benchmark::State& state) {
   state.counters["rhs"] = static_cast<double>(summary.rhs_evaluations);
 }
 BENCHMARK(BM_Scenario)
-    ->ArgsProduct({{0, 1, 2, 3, 4}, {0, 1}})
+    ->ArgsProduct({{0, 1, 2, 3, 4, 5}, {0, 1}})
     ->Unit(benchmark::kMillisecond)
     ->MeasureProcessCPUTime()
     ->UseRealTime();

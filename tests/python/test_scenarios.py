@@ -263,3 +263,31 @@ def test_relaxed_sitting_settles(cli, tmp_path):
     for pair in ("thigh_r_mid-cushion", "heel_r-floor", "heel_l-floor"):
         assert np.all(data[:, header.index(f"contact/{pair}/fn")] > 0), pair
     assert (out / "paths.csv").exists()
+
+
+def test_standing_is_held_by_its_controllers(cli, tmp_path):
+    out = tmp_path / "stand"
+    result = run(cli, "simulate", str(SCENARIOS / "standing.yaml"), "-o", str(out))
+    assert result.returncode == 0, result.stderr
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["complete"] and summary["simulated_time"] == pytest.approx(3.0)
+    # Held: over 3 s the pelvis sinks by less than 1 cm and the head moves by less than 10 cm
+    # (6.4 cm on 2026-12-13: the model settles into a sway-back posture), and after the first
+    # rocking back (the balls of the feet unload briefly) all eight foot spheres stay loaded.
+    assert summary["points"]["pelvis"]["min_displacement"][2] > -0.01
+    assert summary["points"]["head"]["max_distance"] < 0.10
+    header, data = read_csv(out / "results.csv")
+    settled = data[:, 0] >= 0.5
+    for c in header:
+        if c.endswith("-floor/fn"):
+            assert np.all(data[settled, header.index(c)] > 0), c
+    # The same body without its controllers (and at low activity) falls within 1.5 s.
+    text = (SCENARIOS / "standing.yaml").read_text()
+    passive = text[:text.index("controllers:")] + text[text.index("contacts:"):]
+    passive = passive.replace("duration: 3.0", "duration: 1.5").replace(
+        "gamma: 0.1", "gamma: 0.01").replace("{default: 0.1}", "{default: 0.01}")
+    (tmp_path / "passive.yaml").write_text(passive)
+    result = run(cli, "simulate", str(tmp_path / "passive.yaml"), "-o", str(tmp_path / "p"))
+    assert result.returncode == 0, result.stderr
+    fallen = json.loads((tmp_path / "p" / "summary.json").read_text())["points"]["head"]
+    assert fallen["min_displacement"][2] < -0.3

@@ -1,0 +1,53 @@
+# standing: quiet standing on a floor with a free pelvis (six DoFs). Each foot touches the floor
+# with four spheres (heel and ball, inside and outside) under Hunt-Crossley contact with
+# stick-slip friction. Posture control: every muscle co-contracts at an open-loop stimulation
+# of 0.1 and is lambda-controlled around its initial CE length (the hybrid form: open loop plus
+# the lambda command, clamped to [0, 1]); the muscles start in static equilibrium at gamma 0.1.
+# Gains: k_p = 10 (the published demo's k_p = 3 lets the knees hyperextend into their joint
+# limit, whose seed damping of 0.001 N m s/rad leaves a fast, nearly undamped oscillation that
+# stalls the integrator after 0.55 s), k_d = 1 s, no delay. Without control, and with lambda
+# control from a low activity (gamma 0.01, where the activation gain (gamma rho)^nu is nearly
+# zero), the model falls backwards within about a second (docs/simulation.md).
+format: allmin-scenario/1
+description: quiet standing, free pelvis, feet on the floor, hybrid lambda posture control
+model: bundled
+root: {mode: free}           # at the model's placement: the soles at z = 0
+duration: 3.0
+output_rate: 100
+integrator: {kind: cvode_bdf, rtol: 1.0e-6, atol: 1.0e-8}
+initial:
+  posture: {}                # neutral: upright, arms hanging
+  gamma: 0.1
+stimulation: {default: 0.1}  # co-contraction (the hybrid controller's open loop)
+controllers:
+  - kind: hybrid
+    muscles: all
+    kp: 10                   # dimensionless
+    kd: 1                    # s
+    delay: 0.0               # s
+    lambda: initial
+contacts:
+  planes:
+    - {name: floor, point: [0, 0, 0], normal: [0, 0, 1]}
+  spheres:                   # foot frame: origin at the ankle, sole at z = -0.0692; 0.5 mm in
+    - {name: heel_r_in, body: foot_r, center: [-0.035, 0.03, -0.0497], radius: 0.02}
+    - {name: heel_r_out, body: foot_r, center: [-0.035, -0.03, -0.0497], radius: 0.02}
+    - {name: ball_r_in, body: foot_r, center: [0.17, 0.03, -0.0497], radius: 0.02}
+    - {name: ball_r_out, body: foot_r, center: [0.17, -0.03, -0.0497], radius: 0.02}
+    - {name: heel_l_in, body: foot_l, center: [-0.035, -0.03, -0.0497], radius: 0.02}
+    - {name: heel_l_out, body: foot_l, center: [-0.035, 0.03, -0.0497], radius: 0.02}
+    - {name: ball_l_in, body: foot_l, center: [0.17, -0.03, -0.0497], radius: 0.02}
+    - {name: ball_l_out, body: foot_l, center: [0.17, 0.03, -0.0497], radius: 0.02}
+  pairs:                     # a hard floor: k = 1e6 N/m^1.5 (~100 N per sphere at 2 mm)
+    - {sphere: heel_r_in, plane: floor, stiffness: 1.0e6}
+    - {sphere: heel_r_out, plane: floor, stiffness: 1.0e6}
+    - {sphere: ball_r_in, plane: floor, stiffness: 1.0e6}
+    - {sphere: ball_r_out, plane: floor, stiffness: 1.0e6}
+    - {sphere: heel_l_in, plane: floor, stiffness: 1.0e6}
+    - {sphere: heel_l_out, plane: floor, stiffness: 1.0e6}
+    - {sphere: ball_l_in, plane: floor, stiffness: 1.0e6}
+    - {sphere: ball_l_out, plane: floor, stiffness: 1.0e6}
+outputs:
+  points:
+    - {name: head, body: head, point: [0, 0, 0.12]}
+    - {name: pelvis, body: pelvis, point: [0, 0, 0]}
