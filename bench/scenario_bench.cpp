@@ -34,19 +34,12 @@ const LoadedScenario& scenario(int index) {
   return loaded[index];
 }
 
-// One whole run per iteration (as `allmin simulate` does it, without writing files). Counters:
-// real-time factor, steps and right-hand sides per run. Arguments: scenario, integrator
-// (0 = the scenario's own, 1 = arkode_erk at the same tolerances).
-void BM_Scenario(benchmark::State& state) {
-  const LoadedScenario& loaded = scenario(static_cast<int>(state.range(0)));
-  Scenario s = loaded.scenario;
-  if (state.range(1) == 1) s.integrator.kind = IntegratorKind::arkode_erk;
-  state.SetLabel(std::string(kScenarios[state.range(0)]) + " " +
-                 std::string(to_string(s.integrator.kind)));
+// Runs `s` once per iteration; counters: real-time factor, steps and right-hand sides per run.
+void time_runs(benchmark::State& state, const Model& model, const Scenario& s) {
   RunSummary summary;
   double simulated = 0, wall = 0;
   for (auto _ : state) {
-    summary = run_scenario(loaded.model, s, "");
+    summary = run_scenario(model, s, "");
     if (!summary.complete) {
       state.SkipWithError(summary.error.c_str());
       break;
@@ -57,6 +50,18 @@ void BM_Scenario(benchmark::State& state) {
   state.counters["real_time_factor"] = wall > 0 ? simulated / wall : 0;
   state.counters["steps"] = static_cast<double>(summary.steps);
   state.counters["rhs"] = static_cast<double>(summary.rhs_evaluations);
+}
+
+// One whole run per iteration (as `allmin simulate` does it, without writing files). Counters:
+// real-time factor, steps and right-hand sides per run. Arguments: scenario, integrator
+// (0 = the scenario's own, 1 = arkode_erk at the same tolerances).
+void BM_Scenario(benchmark::State& state) {
+  const LoadedScenario& loaded = scenario(static_cast<int>(state.range(0)));
+  Scenario s = loaded.scenario;
+  if (state.range(1) == 1) s.integrator.kind = IntegratorKind::arkode_erk;
+  state.SetLabel(std::string(kScenarios[state.range(0)]) + " " +
+                 std::string(to_string(s.integrator.kind)));
+  time_runs(state, loaded.model, s);
 }
 BENCHMARK(BM_Scenario)
     ->ArgsProduct({{0, 1, 2, 3, 4, 5}, {0, 1}})
@@ -79,20 +84,7 @@ void BM_BrakingNewton(benchmark::State& state) {
     s.integrator.atol = 1e-7;
     s.integrator.max_order = 2;
   }
-  RunSummary summary;
-  double simulated = 0, wall = 0;
-  for (auto _ : state) {
-    summary = run_scenario(loaded.model, s, "");
-    if (!summary.complete) {
-      state.SkipWithError(summary.error.c_str());
-      break;
-    }
-    simulated += summary.simulated_time;
-    wall += summary.wall_time;
-  }
-  state.counters["real_time_factor"] = wall > 0 ? simulated / wall : 0;
-  state.counters["steps"] = static_cast<double>(summary.steps);
-  state.counters["rhs"] = static_cast<double>(summary.rhs_evaluations);
+  time_runs(state, loaded.model, s);
 }
 BENCHMARK(BM_BrakingNewton)
     ->Args({0, 0, 0, 2})

@@ -4,18 +4,15 @@ import csv
 import math
 import json
 import pathlib
-import subprocess
 
 import pytest
 
 import allmin
+from scenario_helpers import run, simulate_bad
 
 REPO = pathlib.Path(__file__).parents[2]
 ARM = REPO / "scenarios" / "arm-flexion.yaml"
 
-
-def run(cli, *args):
-    return subprocess.run([cli, *args], capture_output=True, text=True, timeout=300)
 
 
 @pytest.fixture(scope="module")
@@ -91,13 +88,9 @@ BASE = ("format: allmin-scenario/1\nduration: 0.1\n")
 ])
 def test_bad_scenarios(cli, tmp_path, text, line, message):
     scenario = tmp_path / "bad.yaml"
-    scenario.write_text(text)
-    result = run(cli, "simulate", str(scenario), "-o", str(tmp_path / "out"))
-    assert result.returncode == 1, result.stderr
-    lines = result.stderr.strip().splitlines()
-    assert len(lines) == 1, result.stderr
-    assert lines[0].startswith(f"{scenario}:{line}:"), lines[0]
-    assert message in lines[0], lines[0]
+    error = simulate_bad(cli, scenario, text, tmp_path / "out")
+    assert error.startswith(f"{scenario}:{line}:"), error
+    assert message in error, error
     assert not (tmp_path / "out").exists()
 
 

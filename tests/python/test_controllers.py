@@ -2,12 +2,12 @@
 files (controllers:)."""
 import csv
 import pathlib
-import subprocess
 
 import numpy as np
 import pytest
 
 import allmin
+from scenario_helpers import run, simulate_bad
 
 
 @pytest.fixture(scope="module")
@@ -107,9 +107,6 @@ def test_controller_errors(model):
         later.step(0.01)
 
 
-def run(cli, *args):
-    return subprocess.run([cli, *args], capture_output=True, text=True, timeout=300)
-
 
 def test_scenario_with_controllers_writes_u_columns(cli, tmp_path, model):
     scenario = tmp_path / "held.yaml"
@@ -156,13 +153,9 @@ BASE = "format: allmin-scenario/1\nduration: 0.1\ncontrollers:\n"
 ])
 def test_bad_controller_entries(cli, tmp_path, entry, line, message):
     scenario = tmp_path / "bad.yaml"
-    scenario.write_text(BASE + entry)
-    result = run(cli, "simulate", str(scenario), "-o", str(tmp_path / "out"))
-    assert result.returncode == 1, result.stderr
-    lines = result.stderr.strip().splitlines()
-    assert len(lines) == 1, result.stderr
-    assert lines[0].startswith(f"{scenario}:{line}:"), lines[0]
-    assert message in lines[0], lines[0]
+    error = simulate_bad(cli, scenario, BASE + entry, tmp_path / "out")
+    assert error.startswith(f"{scenario}:{line}:"), error
+    assert message in error, error
 
 
 def test_example_scenario_holds_the_forearm_that_falls_without_its_controllers(cli, tmp_path):

@@ -5,19 +5,16 @@ import csv
 import json
 import math
 import pathlib
-import subprocess
 
 import numpy as np
 import pytest
 
 import allmin
+from scenario_helpers import run, simulate_bad
 
 REPO = pathlib.Path(__file__).parents[2]
 SCENARIOS = REPO / "scenarios"
 
-
-def run(cli, *args):
-    return subprocess.run([cli, *args], capture_output=True, text=True, timeout=600)
 
 
 def read_csv(path):
@@ -215,13 +212,9 @@ BASE = "format: allmin-scenario/1\nduration: 0.1\n"
 ])
 def test_bad_scenario_sections(cli, tmp_path, text, line, message):
     scenario = tmp_path / "bad.yaml"
-    scenario.write_text(text)
-    result = run(cli, "simulate", str(scenario), "-o", str(tmp_path / "out"))
-    assert result.returncode == 1, result.stderr
-    lines = result.stderr.strip().splitlines()
-    assert len(lines) == 1, result.stderr
-    assert lines[0].startswith(f"{scenario}:{line}:"), lines[0]
-    assert message in lines[0], lines[0]
+    error = simulate_bad(cli, scenario, text, tmp_path / "out")
+    assert error.startswith(f"{scenario}:{line}:"), error
+    assert message in error, error
 
 
 def test_paths_output_and_python_simulate_agree(cli, tmp_path, model):
