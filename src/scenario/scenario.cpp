@@ -355,7 +355,8 @@ LoadedScenario load_scenario(const std::string& file) {
     s.output_rate = reader.positive(n, "output_rate");
   }
   if (const YAML::Node n = present(top, "integrator")) {
-    MapReader m(reader, n, "integrator", {"kind", "rtol", "atol", "step", "max_step"});
+    MapReader m(reader, n, "integrator",
+                {"kind", "rtol", "atol", "step", "max_step", "max_steps", "max_order"});
     if (const YAML::Node k = present(m, "kind")) {
       const std::string kind =
           reader.choice(k, m.field("kind"), {"cvode_bdf", "arkode_erk", "fixed_step"});
@@ -371,6 +372,23 @@ LoadedScenario load_scenario(const std::string& file) {
       s.integrator.fixed_step = reader.positive(v, m.field("step"));
     if (const YAML::Node v = present(m, "max_step"))
       s.integrator.max_step = reader.non_negative(v, m.field("max_step"));
+    // Whole numbers, within ranges (a bounded step count turns a crawling run into an error).
+    const auto whole = [&](const char* key, double low, double high) {
+      const YAML::Node v = m.optional(key);
+      const double x = reader.number(v, m.field(key));
+      if (!(x >= low && x <= high) || x != std::floor(x)) {
+        std::ostringstream rule;
+        rule << "must be a whole number in [" << low << ", " << high << "]";
+        reader.fail(v, m.field(key), rule.str());
+      }
+      return static_cast<long>(x);
+    };
+    if (m.has("max_steps")) s.integrator.max_steps = whole("max_steps", 1, 1e9);
+    if (m.has("max_order")) {
+      if (s.integrator.kind != IntegratorKind::cvode_bdf)
+        reader.fail(m.optional("max_order"), m.field("max_order"), "only for kind cvode_bdf");
+      s.integrator.max_order = static_cast<int>(whole("max_order", 1, 5));
+    }
   }
   if (const YAML::Node n = present(top, "forces")) {
     MapReader m(reader, n, "forces", {"muscles", "joint_limits"});

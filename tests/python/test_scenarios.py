@@ -209,6 +209,9 @@ BASE = "format: allmin-scenario/1\nduration: 0.1\n"
      "needs 2 entries"),
     (BASE + "outputs: {points: [{name: h, body: head, pont: [0, 0, 0]}]}\n", 3,
      "did you mean 'point'"),
+    (BASE + "integrator: {max_steps: 2.5}\n", 3, "whole number"),
+    (BASE + "integrator: {kind: arkode_erk, max_order: 2}\n", 3, "only for kind cvode_bdf"),
+    (BASE + "integrator: {max_order: 6}\n", 3, "in [1, 5]"),
 ])
 def test_bad_scenario_sections(cli, tmp_path, text, line, message):
     scenario = tmp_path / "bad.yaml"
@@ -284,3 +287,17 @@ def test_standing_is_held_by_its_controllers(cli, tmp_path):
     assert result.returncode == 0, result.stderr
     fallen = json.loads((tmp_path / "p" / "summary.json").read_text())["points"]["head"]
     assert fallen["min_displacement"][2] < -0.3
+
+
+def test_max_steps_stops_a_crawling_run_as_incomplete(cli, tmp_path):
+    # Ten internal steps per 10 ms output interval are too few for the stiff tendons: CVODE
+    # gives up with "too much work" at the first interval, the run is kept and marked.
+    scenario = tmp_path / "crawl.yaml"
+    scenario.write_text("format: allmin-scenario/1\nduration: 0.1\n"
+                        "integrator: {kind: cvode_bdf, max_steps: 10, max_order: 2}\n"
+                        "stimulation: {EF_r: 1}\n")
+    result = run(cli, "simulate", str(scenario), "-o", str(tmp_path / "out"))
+    assert result.returncode == 2, result.stderr
+    assert "TOO_MUCH_WORK" in result.stderr, result.stderr
+    summary = json.loads((tmp_path / "out" / "summary.json").read_text())
+    assert summary["complete"] is False and summary["rows"] >= 1
