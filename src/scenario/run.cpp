@@ -240,7 +240,10 @@ RunSummary run_scenario(const Model& model, const Scenario& scenario, const std:
 
   const auto start = std::chrono::steady_clock::now();
   sim.reset(0, y0);
-  const long intervals = std::lround(scenario.duration * scenario.output_rate);
+  // Rows at k / rate and always one at the end, also when the duration is not a multiple of
+  // the output interval (or shorter than it); the 1e-9 absorbs round-off in duration * rate.
+  const long intervals =
+      std::max(1L, static_cast<long>(std::ceil(scenario.duration * scenario.output_rate - 1e-9)));
   record(0);
   try {
     for (long k = 1; k <= intervals; ++k) {

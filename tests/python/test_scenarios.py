@@ -301,3 +301,17 @@ def test_max_steps_stops_a_crawling_run_as_incomplete(cli, tmp_path):
     assert "TOO_MUCH_WORK" in result.stderr, result.stderr
     summary = json.loads((tmp_path / "out" / "summary.json").read_text())
     assert summary["complete"] is False and summary["rows"] >= 1
+
+
+@pytest.mark.parametrize("duration, rate, times", [
+    (0.004, 100, [0, 0.004]),             # shorter than one output interval
+    (0.025, 100, [0, 0.01, 0.02, 0.025]),  # not a multiple of it
+    (0.03, 100, [0, 0.01, 0.02, 0.03]),    # a multiple (no extra row from round-off)
+])
+def test_output_times_end_at_the_duration(tmp_path, duration, rate, times):
+    scenario = tmp_path / "short.yaml"
+    scenario.write_text(f"format: allmin-scenario/1\nduration: {duration}\noutput_rate: {rate}\n")
+    r = allmin.simulate(str(scenario))
+    assert r["summary"]["complete"]
+    assert r["time"] == pytest.approx(times, abs=1e-12)
+    assert r["summary"]["simulated_time"] == pytest.approx(duration, abs=1e-12)
