@@ -305,10 +305,7 @@ allmin::ContactModel contacts_arg(const Model& model, const py::dict& spec) {
       sp.radii = vec3_arg(d["radii"], where + ".radii");
       if (d.contains("rpy")) {
         const allmin::Vec3 rpy = vec3_arg(d["rpy"], where + ".rpy") * (M_PI / 180);
-        sp.rotation = (Eigen::AngleAxisd(rpy.z(), allmin::Vec3::UnitZ()) *
-                       Eigen::AngleAxisd(rpy.y(), allmin::Vec3::UnitY()) *
-                       Eigen::AngleAxisd(rpy.x(), allmin::Vec3::UnitX()))
-                          .toRotationMatrix();
+        sp.rotation = allmin::rotation_from_rpy(rpy);
       }
     } else {
       if (d.contains("rpy")) throw py::value_error(where + ".rpy: only for an ellipsoid (radii)");

@@ -22,6 +22,14 @@ inline Mat3 skew(const Vec3& v) {
 }
 
 // Pose of a child frame in a parent frame: x_parent = R x_child + p.
+// R = Rz(yaw) Ry(pitch) Rx(roll) from rpy = [roll, pitch, yaw] in rad: the convention of every
+// `rpy` in model and scenario files.
+inline Mat3 rotation_from_rpy(const Vec3& rpy) {
+  return (Eigen::AngleAxisd(rpy.z(), Vec3::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Vec3::UnitY()) *
+          Eigen::AngleAxisd(rpy.x(), Vec3::UnitX()))
+      .toRotationMatrix();
+}
+
 struct Transform {
   Mat3 R = Mat3::Identity();
   Vec3 p = Vec3::Zero();

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "math/spatial.hpp"
 #include "model/yaml_reader.hpp"
 
 namespace allmin {
@@ -84,10 +85,7 @@ class ModelParser {
   }
 
   Mat3 rotation(const YAML::Node& node, const std::string& field) const {
-    const Vec3 rpy = reader_.vec3(node, field) * angle_to_rad_;
-    return (Eigen::AngleAxisd(rpy.z(), Vec3::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Vec3::UnitY()) *
-            Eigen::AngleAxisd(rpy.x(), Vec3::UnitX()))
-        .toRotationMatrix();
+    return rotation_from_rpy(reader_.vec3(node, field) * angle_to_rad_);
   }
 
   template <class T>

@@ -36,34 +36,35 @@ YAML::Node present(MapReader& map, std::string_view key) {
   return map.has(key) ? map.optional(key) : YAML::Node(YAML::NodeType::Undefined);
 }
 
-// R = Rz Ry Rx from roll, pitch, yaw [rad] (as the model file's rpy).
-Mat3 rotation_rpy(const Vec3& rpy) {
-  return (Eigen::AngleAxisd(rpy.z(), Vec3::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Vec3::UnitY()) *
-          Eigen::AngleAxisd(rpy.x(), Vec3::UnitX()))
-      .toRotationMatrix();
-}
-
-// A list of n 3-vectors, or of n numbers.
-std::vector<Vec3> vec3_list(const yaml::Reader& reader, const YAML::Node& node,
-                            const std::string& field, size_t n) {
+// A list of n values read by `one` (reader.vec3, reader.number, ...), one per knot time.
+template <class T, class ReadOne>
+std::vector<T> list_of(const yaml::Reader& reader, const YAML::Node& node, const std::string& field,
+                       size_t n, ReadOne one) {
   reader.require_sequence(node, field);
   if (node.size() != n) {
     reader.fail(node, field, "needs " + std::to_string(n) + " entries (one per time)");
   }
-  std::vector<Vec3> out;
-  for (size_t i = 0; i < n; ++i) out.push_back(reader.vec3(node[i], indexed(field, i)));
+  std::vector<T> out;
+  for (size_t i = 0; i < n; ++i) out.push_back((reader.*one)(node[i], indexed(field, i)));
   return out;
+}
+
+std::vector<Vec3> vec3_list(const yaml::Reader& reader, const YAML::Node& node,
+                            const std::string& field, size_t n) {
+  return list_of<Vec3>(reader, node, field, n, &yaml::Reader::vec3);
 }
 
 std::vector<double> number_list(const yaml::Reader& reader, const YAML::Node& node,
                                 const std::string& field, size_t n) {
-  reader.require_sequence(node, field);
-  if (node.size() != n) {
-    reader.fail(node, field, "needs " + std::to_string(n) + " entries (one per time)");
+  return list_of<double>(reader, node, field, n, &yaml::Reader::number);
+}
+
+// true or false.
+bool read_bool(const yaml::Reader& reader, const YAML::Node& node, const std::string& field) {
+  if (!node.IsScalar() || (node.Scalar() != "true" && node.Scalar() != "false")) {
+    reader.fail(node, field, "expected true or false");
   }
-  std::vector<double> out;
-  for (size_t i = 0; i < n; ++i) out.push_back(reader.number(node[i], indexed(field, i)));
-  return out;
+  return node.Scalar() == "true";
 }
 
 // Strictly increasing knot times.
@@ -92,7 +93,7 @@ void read_root(const yaml::Reader& reader, const YAML::Node& node, ModelSpec& sp
     spec.root_position = reader.vec3(v, m.field("position"));
   }
   if (const YAML::Node v = present(m, "rpy")) {
-    spec.root_rotation = rotation_rpy(reader.vec3(v, m.field("rpy")) * kDegree);
+    spec.root_rotation = rotation_from_rpy(reader.vec3(v, m.field("rpy")) * kDegree);
   }
   const YAML::Node motion = present(m, "motion");
   if (!motion) return;
@@ -294,12 +295,8 @@ void read_loads(const yaml::Reader& reader, const YAML::Node& list, const Model&
 void read_outputs(const yaml::Reader& reader, const YAML::Node& node, const Model& model,
                   Scenario& s) {
   MapReader m(reader, node, "outputs", {"paths", "points"});
-  if (const YAML::Node v = present(m, "paths")) {
-    if (!v.IsScalar() || (v.Scalar() != "true" && v.Scalar() != "false")) {
-      reader.fail(v, m.field("paths"), "expected true or false");
-    }
-    s.write_paths = v.Scalar() == "true";
-  }
+  if (const YAML::Node v = present(m, "paths"))
+    s.write_paths = read_bool(reader, v, m.field("paths"));
   if (const YAML::Node list = present(m, "points")) {
     reader.require_sequence(list, m.field("points"));
     std::map<std::string, int> names;
@@ -392,16 +389,10 @@ LoadedScenario load_scenario(const std::string& file) {
   }
   if (const YAML::Node n = present(top, "forces")) {
     MapReader m(reader, n, "forces", {"muscles", "joint_limits"});
-    const auto flag = [&](const char* key, bool& out) {
-      if (const YAML::Node v = present(m, key)) {
-        if (!v.IsScalar() || (v.Scalar() != "true" && v.Scalar() != "false")) {
-          reader.fail(v, m.field(key), "expected true or false");
-        }
-        out = v.Scalar() == "true";
-      }
-    };
-    flag("muscles", s.muscles);
-    flag("joint_limits", s.joint_limits);
+    if (const YAML::Node v = present(m, "muscles"))
+      s.muscles = read_bool(reader, v, m.field("muscles"));
+    if (const YAML::Node v = present(m, "joint_limits"))
+      s.joint_limits = read_bool(reader, v, m.field("joint_limits"));
   }
 
   // Initial state.
@@ -431,27 +422,21 @@ LoadedScenario load_scenario(const std::string& file) {
     }
   }
   // Stimulation: a constant or a piecewise-linear profile per muscle, in [0, 1].
-  const auto stimulation_value = [&](const YAML::Node& node, const std::string& field) {
-    const double u = reader.non_negative(node, field);
-    if (u > 1) reader.fail(node, field, "stimulation must be in [0, 1]");
-    return u;
-  };
   const auto profile = [&](const YAML::Node& node, const std::string& field) {
-    if (!node.IsMap()) return PiecewiseLinear<double>({0.0}, {stimulation_value(node, field)});
+    if (!node.IsMap()) {
+      return PiecewiseLinear<double>({0.0}, {stimulation_in_range(reader, node, field)});
+    }
     if (node["pulse"] || node["ramp"]) return stimulation_shape(reader, node, field);
     MapReader p(reader, node, field, {"times", "values"});
-    const YAML::Node times = p.required("times"), values = p.required("values");
-    reader.require_sequence(times, p.field("times"));
+    const std::vector<double> t = knot_times(reader, p.required("times"), p.field("times"));
+    const YAML::Node values = p.required("values");
     reader.require_sequence(values, p.field("values"));
-    if (times.size() == 0 || times.size() != values.size()) {
+    if (values.size() != t.size()) {
       reader.fail(values, p.field("values"), "needs as many entries as times (at least one)");
     }
-    std::vector<double> t, u;
-    for (size_t i = 0; i < times.size(); ++i) {
-      const std::string time_field = indexed(p.field("times"), i);
-      t.push_back(reader.number(times[i], time_field));
-      if (i > 0 && !(t[i] > t[i - 1])) reader.fail(times[i], time_field, "times must increase");
-      u.push_back(stimulation_value(values[i], indexed(p.field("values"), i)));
+    std::vector<double> u;
+    for (size_t i = 0; i < t.size(); ++i) {
+      u.push_back(stimulation_in_range(reader, values[i], indexed(p.field("values"), i)));
     }
     return PiecewiseLinear<double>(t, u);
   };
@@ -510,11 +495,7 @@ LoadedScenario load_scenario(const std::string& file) {
         ContactSphere sphere;
         const YAML::Node name = e.required("name");
         sphere.name = reader.name(name, e.field("name"));
-        const YAML::Node body = e.required("body");
-        const std::string body_name = reader.string(body, e.field("body"));
-        sphere.body = model.body_id(body_name);
-        if (sphere.body < 0)
-          reader.fail(body, e.field("body"), "no body named '" + body_name + "'");
+        sphere.body = body_ref(reader, e.required("body"), e.field("body"), model);
         sphere.center = reader.vec3(e.required("center"), e.field("center"));
         if (e.has("radii")) {  // an ellipsoid
           if (e.has("radius")) reader.fail(e.loc(), f, "give either radius (a sphere) or radii");
@@ -523,7 +504,7 @@ LoadedScenario load_scenario(const std::string& file) {
           if (!(sphere.radii.minCoeff() > 0))
             reader.fail(radii, e.field("radii"), "must all be positive");
           if (const YAML::Node rpy = present(e, "rpy")) {
-            sphere.rotation = rotation_rpy(reader.vec3(rpy, e.field("rpy")) * kDegree);
+            sphere.rotation = rotation_from_rpy(reader.vec3(rpy, e.field("rpy")) * kDegree);
           }
         } else {
           if (e.has("rpy")) reader.fail(e.loc(), e.field("rpy"), "only for an ellipsoid (radii)");
