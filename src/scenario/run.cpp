@@ -1,5 +1,6 @@
 #include "scenario/run.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -57,6 +58,48 @@ void show_progress(std::ostream& out, double t, double duration) {
   out << "\r[" << std::string(filled, '#') << std::string(kWidth - filled, '.') << "] "
       << std::setw(3) << static_cast<int>(fraction * 100 + 0.5) << " %  " << std::fixed
       << std::setprecision(3) << t << " / " << duration << " s" << std::defaultfloat << std::flush;
+}
+
+// What a viewer needs besides the rows and the model file: the root placement (a scenario may
+// override the model's) and the contact geometry, which lives in the scenario.
+void write_scene(const Model& model, const Scenario& scenario, const fs::path& file) {
+  const auto vec = [](const Vec3& v) { return std::vector<double>{v.x(), v.y(), v.z()}; };
+  const auto mat = [](const Mat3& m) {
+    std::vector<double> rows;
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) rows.push_back(m(r, c));
+    return rows;
+  };
+  nlohmann::json j;
+  j["format"] = "allmin-scene/1";
+  j["model"] = fs::absolute(scenario.model_file).lexically_normal().string();
+  j["model_name"] = model.name;
+  j["root"] = {{"mode", std::string(to_string(model.root_mode))},
+               {"body", model.body_names[model.root_body]},
+               {"position", vec(model.root_position)},
+               {"rotation", mat(model.root_rotation)}};
+  j["planes"] = nlohmann::json::array();
+  for (const ContactPlane& p : scenario.contacts.planes) {
+    j["planes"].push_back({{"name", p.name},
+                           {"point", vec(p.point)},
+                           {"normal", vec(p.normal)},
+                           {"frame", p.frame == PlaneFrame::vehicle ? "vehicle" : "world"}});
+  }
+  j["spheres"] = nlohmann::json::array();
+  for (const ContactSphere& s : scenario.contacts.spheres) {
+    const Vec3 radii = s.ellipsoid() ? s.radii : Vec3::Constant(s.radius);
+    j["spheres"].push_back({{"name", s.name},
+                            {"body", model.body_names[s.body]},
+                            {"center", vec(s.center)},
+                            {"radii", vec(radii)},
+                            {"rotation", mat(s.rotation)}});
+  }
+  j["pairs"] = nlohmann::json::array();
+  for (int i = 0; i < static_cast<int>(scenario.contacts.pairs.size()); ++i)
+    j["pairs"].push_back(pair_name(scenario.contacts, i));
+  std::ofstream out(file);
+  if (!out) throw std::runtime_error(file.string() + ": cannot write");
+  out << j.dump(2) << "\n";
 }
 
 }  // namespace
@@ -120,6 +163,10 @@ RunSummary run_scenario(const Model& model, const Scenario& scenario, const std:
       columns.push_back("contact/" + pair_name(scenario.contacts, i) + c);
   for (const TrackedPoint& p : scenario.points)
     for (const char* c : {".x", ".y", ".z"}) columns.push_back("point/" + p.name + c);
+  // A prescribed root's pose is not in q; the viewer needs it to place the body.
+  if (vehicle_frame)
+    for (const char* c : {".x", ".y", ".z", ".qw", ".qx", ".qy", ".qz"})
+      columns.push_back("root/" + model.body_names[model.root_body] + c);
   columns.push_back("energy/kinetic");
   columns.push_back("energy/potential");
   std::vector<std::string> path_columns;
@@ -197,6 +244,11 @@ RunSummary run_scenario(const Model& model, const Scenario& scenario, const std:
       e.max_displacement = e.max_displacement.cwiseMax(dx);
       e.max_distance = std::max(e.max_distance, dx.norm());
       for (int k = 0; k < 3; ++k) row[c++] = x[k];
+    }
+    if (vehicle_frame) {
+      const Eigen::Quaterniond rotation(d.root_pose.R);
+      for (int k = 0; k < 3; ++k) row[c++] = d.root_pose.p[k];
+      for (const double v : {rotation.w(), rotation.x(), rotation.y(), rotation.z()}) row[c++] = v;
     }
     output_data.root_pose = d.root_pose;
     output_data.root_velocity = d.root_velocity;
@@ -296,6 +348,7 @@ RunSummary run_scenario(const Model& model, const Scenario& scenario, const std:
                            {"max_distance", e.max_distance}};
   }
   std::ofstream(fs::path(out_dir) / "summary.json") << j.dump(2) << "\n";
+  write_scene(model, scenario, fs::path(out_dir) / "scene.json");
   return summary;
 }
 

@@ -3,8 +3,9 @@
 //                 lce/<muscle>, f/<muscle>, with controllers u/<muscle> (the stimulation
 //                 the muscles received), contact/<pair>/fx, fy, fz, fn (world, N),
 //                 point/<name>.x, .y, .z (outputs.points; the vehicle frame for a prescribed
-//                 root, else the world), energy/kinetic, energy/potential (J); one row per
-//                 output time
+//                 root, else the world), for a prescribed root its world pose
+//                 root/<body>.x, .y, .z, .qw, .qx, .qy, .qz, energy/kinetic,
+//                 energy/potential (J); one row per output time
 //   paths.csv     (outputs.paths) time and path/<muscle>/<k>.x, .y, .z, .on: every muscle path
 //                 point k (origin first) in the world, .on = 1 where it is on the path (fixed
 //                 points always, an ellipse's rim point while it deflects the path)
@@ -13,6 +14,7 @@
 //   summary.json  simulated and wall time, real-time factor, steps, right-hand sides, rows,
 //                 peak muscle and contact forces, each point's excursion, and whether the run
 //                 completed (with its error)
+//   scene.json    for viewers: the model file, the root placement and the contact geometry
 // On an integration failure the rows written so far are kept, summary.json says
 // "complete": false with the message, and the returned summary carries the error.
 #pragma once
