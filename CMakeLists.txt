@@ -61,6 +61,11 @@ set(ALLMIN_SOURCE_MODEL_DIR "${CMAKE_CURRENT_SOURCE_DIR}/models")
 include(GNUInstallDirs)
 set(ALLMIN_INSTALL_MODEL_DIR "${CMAKE_INSTALL_FULL_DATADIR}/allmin/models")
 
+# The HTML viewer's script: three.js and viewer/src bundled by esbuild into one file, which
+# `allmin view` inlines into each page (viewer/CMakeLists.txt).
+set(ALLMIN_VIEWER_BUILD_DIR "${CMAKE_CURRENT_BINARY_DIR}/viewer")
+add_subdirectory(viewer)
+
 add_subdirectory(src)
 
 if(ALLMIN_PYTHON)

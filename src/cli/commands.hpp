@@ -40,6 +40,15 @@ struct SimulateOptions {
 };
 int run_simulate(const SimulateOptions& options);
 
+// `allmin view`: a results folder as one self-contained HTML page (viewer/viewer_page.hpp).
+struct ViewOptions {
+  std::string results;
+  std::string out;    // empty: <results>/view.html
+  std::string model;  // empty: the model file scene.json names
+  long max_frames = 6000;
+};
+int run_view(const ViewOptions& options);
+
 // " (did you mean 'X'?)" for a near miss of `name` among `names`, else " (valid names: ...)".
 std::string name_hint(std::string_view name, const std::vector<std::string>& names);
 

@@ -55,6 +55,19 @@ int main(int argc, char** argv) {
   simulate_cmd->add_option("-o,--out", simulate.out,
                            "Results folder (default: results/<scenario file name>)");
 
+  allmin::cli::ViewOptions view;
+  CLI::App* view_cmd = app.add_subcommand(
+      "view", "Write a results folder as one self-contained HTML viewer (opens offline)");
+  view_cmd->add_option("RESULTS", view.results, "Results folder of 'allmin simulate'")->required();
+  view_cmd->add_option("-o,--out", view.out, "HTML file (default: RESULTS/view.html)");
+  view_cmd->add_option("--model", view.model,
+                       "Model file (default: the one the run used, named in RESULTS/scene.json)");
+  view_cmd
+      ->add_option("--max-frames", view.max_frames,
+                   "Longer results keep every k-th row so that at most this many frames remain")
+      ->check(CLI::Range(2L, 1000000L))
+      ->capture_default_str();
+
   // After the subcommands, which would otherwise inherit it.
   app.footer(
       "Examples:\n"
@@ -62,6 +75,7 @@ int main(int argc, char** argv) {
       "  allmin mtu --muscle EF_r --in states.csv --out forces.csv\n"
       "  allmin muscles --q \"elbow_r_flex_ext=-90,shoulder_r_flex_ext=-30\" --json\n"
       "  allmin simulate scenarios/arm-flexion.yaml -o results/arm-flexion\n"
+      "  allmin view results/arm-flexion\n"
       "Run 'allmin SUBCOMMAND --help' for the options of each subcommand.");
 
   CLI11_PARSE(app, argc, argv);
@@ -70,6 +84,7 @@ int main(int argc, char** argv) {
     if (mtu_cmd->parsed()) return allmin::cli::run_mtu(mtu);
     if (muscles_cmd->parsed()) return allmin::cli::run_muscles(muscles);
     if (simulate_cmd->parsed()) return allmin::cli::run_simulate(simulate);
+    if (view_cmd->parsed()) return allmin::cli::run_view(view);
   } catch (const allmin::ModelError& e) {
     std::cerr << e.what() << '\n';
     return 1;
