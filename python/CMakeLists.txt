@@ -11,5 +11,6 @@ pybind11_add_module(_allmin MODULE allmin_module.cpp)
 target_link_libraries(_allmin PRIVATE allmin_lib allmin_warnings)
 set_target_properties(_allmin PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python/allmin)
 configure_file(allmin/__init__.py ${PROJECT_BINARY_DIR}/python/allmin/__init__.py COPYONLY)
+configure_file(allmin/plot.py ${PROJECT_BINARY_DIR}/python/allmin/plot.py COPYONLY)
 
 set(ALLMIN_PYTHONPATH ${PROJECT_BINARY_DIR}/python CACHE INTERNAL "")
