@@ -13,4 +13,8 @@ set_target_properties(_allmin PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINA
 configure_file(allmin/__init__.py ${PROJECT_BINARY_DIR}/python/allmin/__init__.py COPYONLY)
 configure_file(allmin/plot.py ${PROJECT_BINARY_DIR}/python/allmin/plot.py COPYONLY)
 
+# `allmin plot` runs `python3 -m allmin.plot` with this interpreter and the built module.
+target_compile_definitions(allmin_cli PRIVATE ALLMIN_PYTHON_EXECUTABLE="${Python_EXECUTABLE}"
+                                              ALLMIN_PYTHON_DIR="${PROJECT_BINARY_DIR}/python")
+
 set(ALLMIN_PYTHONPATH ${PROJECT_BINARY_DIR}/python CACHE INTERNAL "")

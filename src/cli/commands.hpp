@@ -40,6 +40,10 @@ struct SimulateOptions {
 };
 int run_simulate(const SimulateOptions& options);
 
+// `allmin plot ARGS...`: runs `python3 -m allmin.plot ARGS...` (PNG figures of a results folder
+// or of a model's moment arms) with the interpreter and module found at configure time.
+int run_plot(const std::vector<std::string>& args);
+
 // " (did you mean 'X'?)" for a near miss of `name` among `names`, else " (valid names: ...)".
 std::string name_hint(std::string_view name, const std::vector<std::string>& names);
 

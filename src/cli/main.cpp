@@ -55,6 +55,12 @@ int main(int argc, char** argv) {
   simulate_cmd->add_option("-o,--out", simulate.out,
                            "Results folder (default: results/<scenario file name>)");
 
+  // Every argument after `plot`, --help included, goes to the Python module allmin.plot.
+  CLI::App* plot_cmd = app.add_subcommand(
+      "plot", "PNG figures of a results folder or of a model's moment arms ('allmin plot --help')");
+  plot_cmd->set_help_flag();
+  plot_cmd->prefix_command();
+
   // After the subcommands, which would otherwise inherit it.
   app.footer(
       "Examples:\n"
@@ -62,6 +68,7 @@ int main(int argc, char** argv) {
       "  allmin mtu --muscle EF_r --in states.csv --out forces.csv\n"
       "  allmin muscles --q \"elbow_r_flex_ext=-90,shoulder_r_flex_ext=-30\" --json\n"
       "  allmin simulate scenarios/arm-flexion.yaml -o results/arm-flexion\n"
+      "  allmin plot results/arm-flexion --what q,a\n"
       "Run 'allmin SUBCOMMAND --help' for the options of each subcommand.");
 
   CLI11_PARSE(app, argc, argv);
@@ -70,6 +77,7 @@ int main(int argc, char** argv) {
     if (mtu_cmd->parsed()) return allmin::cli::run_mtu(mtu);
     if (muscles_cmd->parsed()) return allmin::cli::run_muscles(muscles);
     if (simulate_cmd->parsed()) return allmin::cli::run_simulate(simulate);
+    if (plot_cmd->parsed()) return allmin::cli::run_plot(plot_cmd->remaining());
   } catch (const allmin::ModelError& e) {
     std::cerr << e.what() << '\n';
     return 1;
