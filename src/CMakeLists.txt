@@ -58,7 +58,8 @@ target_compile_definitions(allmin_lib PRIVATE
 set_source_files_properties(viewer/viewer_page.cpp PROPERTIES
   COMPILE_DEFINITIONS ALLMIN_VIEWER_BUILD_DIR="${ALLMIN_VIEWER_BUILD_DIR}")
 
-add_executable(allmin_cli cli/main.cpp cli/info.cpp cli/mtu.cpp cli/muscles.cpp cli/simulate.cpp cli/view.cpp)
+add_executable(allmin_cli cli/main.cpp cli/info.cpp cli/mtu.cpp cli/muscles.cpp cli/simulate.cpp
+  cli/view.cpp cli/plot.cpp)
 set_target_properties(allmin_cli PROPERTIES OUTPUT_NAME allmin RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_link_libraries(allmin_cli PRIVATE allmin_lib CLI11::CLI11 nlohmann_json::nlohmann_json allmin_warnings)
 

@@ -68,6 +68,12 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(2L, 1000000L))
       ->capture_default_str();
 
+  // Every argument after `plot`, --help included, goes to the Python module allmin.plot.
+  CLI::App* plot_cmd = app.add_subcommand(
+      "plot", "PNG figures of a results folder or of a model's moment arms ('allmin plot --help')");
+  plot_cmd->set_help_flag();
+  plot_cmd->prefix_command();
+
   // After the subcommands, which would otherwise inherit it.
   app.footer(
       "Examples:\n"
@@ -76,6 +82,7 @@ int main(int argc, char** argv) {
       "  allmin muscles --q \"elbow_r_flex_ext=-90,shoulder_r_flex_ext=-30\" --json\n"
       "  allmin simulate scenarios/arm-flexion.yaml -o results/arm-flexion\n"
       "  allmin view results/arm-flexion\n"
+      "  allmin plot results/arm-flexion --what q,a\n"
       "Run 'allmin SUBCOMMAND --help' for the options of each subcommand.");
 
   CLI11_PARSE(app, argc, argv);
@@ -85,6 +92,7 @@ int main(int argc, char** argv) {
     if (muscles_cmd->parsed()) return allmin::cli::run_muscles(muscles);
     if (simulate_cmd->parsed()) return allmin::cli::run_simulate(simulate);
     if (view_cmd->parsed()) return allmin::cli::run_view(view);
+    if (plot_cmd->parsed()) return allmin::cli::run_plot(plot_cmd->remaining());
   } catch (const allmin::ModelError& e) {
     std::cerr << e.what() << '\n';
     return 1;
