@@ -61,6 +61,12 @@ void ControllerSet::start(const Model& model, double t0, const Data& data) {
   }
 }
 
+bool ControllerSet::needs_accepted_steps() const {
+  for (const auto& c : controllers_)
+    if (c->needs_accepted_steps()) return true;
+  return false;
+}
+
 void ControllerSet::accept_step(const Model& model, double t, const double* lce, const double* dlce,
                                 const Data& data) {
   if (controllers_.empty()) return;

@@ -41,6 +41,10 @@ class Controller {
   // controllers with internal state (the reflex latch) advance it here, never from trial
   // evaluations.
   virtual void accept(const Model&, const ControllerInput&) {}
+  // Whether the controller reads the accepted-step history: a positive delay does, and so does
+  // internal state advanced in accept(). Without any, the simulation skips the per-step
+  // history (one right-hand side per step) and lets the integrator run in its normal mode.
+  virtual bool needs_accepted_steps() const { return delay_ > 0; }
   // The command: writes u[m] for m in muscles(); u[m] holds the open-loop stimulation on entry.
   // Called in every right-hand side: no allocation.
   virtual void command(const Model& model, const ControllerInput& in, Eigen::VectorXd& u) = 0;
@@ -66,6 +70,7 @@ class ControllerSet {
   // The longest delay and the shortest positive one (0 if none): steps must not exceed it.
   double max_delay() const;
   double min_positive_delay() const;
+  bool needs_accepted_steps() const;
 
   // (Re)starts the history at t0 with the stage results in `data` (a state's muscle_lce and
   // muscle_dlce); the first start also initializes the controllers.

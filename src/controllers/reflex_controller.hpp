@@ -31,6 +31,7 @@ class ReflexController : public Controller {
 
   void start(const Model& model, const ControllerInput& initial, bool first) override;
   void accept(const Model& model, const ControllerInput& in) override;
+  bool needs_accepted_steps() const override { return true; }  // the latch
   void command(const Model& model, const ControllerInput& in, Eigen::VectorXd& u) override;
 
  private:

@@ -105,7 +105,8 @@ void write_scene(const Model& model, const Scenario& scenario, const fs::path& f
 }  // namespace
 
 RunSummary run_scenario(const Model& model, const Scenario& scenario, const std::string& out_dir,
-                        std::ostream* progress, RunTable* table) {
+                        std::ostream* progress, RunTable* table,
+                        const std::function<void(Simulation&)>& prepare) {
   const bool files = !out_dir.empty();
   std::ofstream csv, paths_csv;
   if (files) {
@@ -290,6 +291,7 @@ RunSummary run_scenario(const Model& model, const Scenario& scenario, const std:
     }
   };
 
+  if (prepare) prepare(sim);
   const auto start = std::chrono::steady_clock::now();
   sim.reset(0, y0);
   // Rows at k / rate and always one at the end, also when the duration is not a multiple of

@@ -19,11 +19,13 @@
 // "complete": false with the message, and the returned summary carries the error.
 #pragma once
 
+#include <functional>
 #include <ostream>
 #include <string>
 #include <vector>
 
 #include "scenario/scenario.hpp"
+#include "simulation/simulation.hpp"
 
 namespace allmin {
 
@@ -59,7 +61,10 @@ struct RunTable {
 // Runs `scenario`. With a non-empty `out_dir`, writes the results folder there; with `table`,
 // also keeps every output row in it. `progress`, if given, receives a one-line progress bar
 // (carriage returns).
+// `prepare`, if given, sees the configured simulation before it starts (e.g. to set a step
+// observer for profiling).
 RunSummary run_scenario(const Model& model, const Scenario& scenario, const std::string& out_dir,
-                        std::ostream* progress = nullptr, RunTable* table = nullptr);
+                        std::ostream* progress = nullptr, RunTable* table = nullptr,
+                        const std::function<void(Simulation&)>& prepare = {});
 
 }  // namespace allmin

@@ -369,6 +369,25 @@ double Integrator::time() const {
   return impl_->t;
 }
 
+Eigen::VectorXd Integrator::weighted_local_errors() const {
+  const Impl& s = *impl_;
+  if (!s.memory) return {};
+  N_Vector error = N_VNew_Serial(s.size, s.context);
+  N_Vector weight = N_VNew_Serial(s.size, s.context);
+  const int flag = s.cvode() ? CVodeGetEstLocalErrors(s.memory, error)
+                             : ERKStepGetEstLocalErrors(s.memory, error);
+  const int wflag =
+      s.cvode() ? CVodeGetErrWeights(s.memory, weight) : ERKStepGetErrWeights(s.memory, weight);
+  Eigen::VectorXd out;
+  if (flag == 0 && wflag == 0) {
+    out = Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(error), s.size)
+              .cwiseProduct(Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(weight), s.size));
+  }
+  N_VDestroy(error);
+  N_VDestroy(weight);
+  return out;
+}
+
 IntegratorStats Integrator::stats() const {
   const Impl& s = *impl_;
   IntegratorStats out;

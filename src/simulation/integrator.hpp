@@ -111,6 +111,11 @@ class Integrator {
   void advance_to(double t_out, Eigen::Ref<Eigen::VectorXd> y_out);
   double time() const;
   IntegratorStats stats() const;
+  // The last step's estimated local error of each state times its error weight
+  // 1 / (rtol |y_i| + atol_i): the error test accepts a step when the RMS norm is <= 1, so the
+  // largest entries name the states that limit the step size (for tuning tolerances and for
+  // profiling). Empty before the first step.
+  Eigen::VectorXd weighted_local_errors() const;
 
  private:
   struct Impl;

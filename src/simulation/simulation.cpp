@@ -86,16 +86,35 @@ void Simulation::add_controller(std::shared_ptr<Controller> controller) {
   double max_step = user_max_step_;
   if (limit > 0 && (max_step == 0 || limit < max_step)) max_step = limit;
   integrator_.set_max_step(max_step);
+  install_step_hook();
+  if (started_) reset(time_, y_);
+}
+
+void Simulation::set_step_observer(StepObserver observer) {
+  step_observer_ = std::move(observer);
+  install_step_hook();
+}
+
+// The integrator's per-step hook, only while someone reads accepted steps: it switches the
+// integrator to single steps and costs one right-hand side per step.
+void Simulation::install_step_hook() {
+  const bool history = controllers_.needs_accepted_steps();
+  if (!history && !step_observer_) {
+    integrator_.set_step_hook({});
+    return;
+  }
   // The history gets dl_CE = f(t, y) at each accepted state, what an undelayed controller sees
   // there, rather than the interpolant's derivative (for BDF that differs on stiff tendons by
   // up to 0.24 m/s at rtol 1e-6). One right-hand side per step, controllers off (dl_CE does
   // not depend on u).
-  integrator_.set_step_hook([this](double t, const double* y, const double*) {
-    evaluate(t, y, hook_ydot_.data(), false);
-    ++history_evaluations_;
-    controllers_.accept_step(model_, t, y + layout_.lce, hook_ydot_.data() + layout_.lce, data_);
+  integrator_.set_step_hook([this, history](double t, const double* y, const double*) {
+    if (history) {
+      evaluate(t, y, hook_ydot_.data(), false);
+      ++history_evaluations_;
+      controllers_.accept_step(model_, t, y + layout_.lce, hook_ydot_.data() + layout_.lce, data_);
+    }
+    if (step_observer_) step_observer_(t, y);
   });
-  if (started_) reset(time_, y_);
 }
 
 Eigen::VectorXd Simulation::rest_state(const Eigen::Ref<const Eigen::VectorXd>& q, double gamma,

@@ -61,16 +61,24 @@ class Simulation {
   // from its current state. Throws std::invalid_argument for a muscle already controlled.
   void add_controller(std::shared_ptr<Controller> controller);
   const ControllerSet& controllers() const { return controllers_; }
+  // Called after every accepted internal step with its time and state (e.g. to log steps or,
+  // with integrator().weighted_local_errors(), to see which states limit them). Setting one
+  // makes the integrator take single steps; an empty observer removes it.
+  using StepObserver = std::function<void(double t, const double* y)>;
+  void set_step_observer(StepObserver observer);
 
   const Model& model() const { return model_; }
   Data& data() { return data_; }
   // The integrator's counts since reset(); rhs_evaluations includes the one per accepted step
   // that feeds the controllers' history.
   IntegratorStats stats() const;
+  const Integrator& integrator() const { return integrator_; }
   const StateLayout& layout() const { return layout_; }
   const ContactData& contact_data() const { return contact_data_; }
 
  private:
+  void install_step_hook();
+
   const Model& model_;
   ContactModel contacts_;
   ContactData contact_data_;
@@ -80,6 +88,7 @@ class Simulation {
   Integrator integrator_;
   StructuredJacobian jacobian_;
   Schedule schedule_;
+  StepObserver step_observer_;
   ControllerSet controllers_;
   double user_max_step_ = 0;      // the settings' max_step, before the delays limit it
   long history_evaluations_ = 0;  // right-hand sides of the step hook since reset()

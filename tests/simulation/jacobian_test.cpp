@@ -11,6 +11,7 @@
 #include <functional>
 #include <iterator>
 #include <limits>
+#include <map>
 #include <memory>
 #include <random>
 
@@ -434,6 +435,7 @@ TEST(StructuredJacobian, DISABLED_ExploreSettings) {
     int order;
     JacobianMethod jacobian;
     LinearSolverKind solver;
+    double atol_qd = 0;  // absolute tolerance of the velocities, if not 0 [rad/s]
   };
   const JacobianMethod dq = JacobianMethod::difference_quotient, st = JacobianMethod::structured;
   const LinearSolverKind dense = LinearSolverKind::dense, schur = LinearSolverKind::schur;
@@ -444,6 +446,11 @@ TEST(StructuredJacobian, DISABLED_ExploreSettings) {
       {"structured / Schur 1e-5 / 1e-7", 1e-5, 1e-7, 0, st, schur},
       {"structured / Schur 1e-5 / 1e-7 order <= 2", 1e-5, 1e-7, 2, st, schur},
       {"structured / Schur 1e-4 / 1e-6 order <= 2", 1e-4, 1e-6, 2, st, schur},
+      {"1e-5 / 1e-7, qd 1e-5, order <= 2", 1e-5, 1e-7, 2, st, schur, 1e-5},
+      {"1e-5 / 1e-7, qd 1e-4, order <= 2", 1e-5, 1e-7, 2, st, schur, 1e-4},
+      {"1e-5 / 1e-7, qd 1e-3, order <= 2", 1e-5, 1e-7, 2, st, schur, 1e-3},
+      {"1e-4 / 1e-6, qd 1e-3, order <= 2", 1e-4, 1e-6, 2, st, schur, 1e-3},
+      {"1e-5 / 1e-6, qd 1e-3, order <= 2", 1e-5, 1e-6, 2, st, schur, 1e-3},
   };
   for (const Candidate& c : candidates) {
     IntegratorSettings s;
@@ -453,6 +460,11 @@ TEST(StructuredJacobian, DISABLED_ExploreSettings) {
     s.jacobian = c.jacobian;
     s.linear_solver = c.solver;
     s.max_steps = 200000;
+    if (c.atol_qd > 0) {
+      const StateLayout layout(loaded.model, loaded.scenario.contacts.nstate());
+      s.atol_per_state.assign(layout.size, c.atol);
+      for (int i = 0; i < loaded.model.nv; ++i) s.atol_per_state[layout.qd + i] = c.atol_qd;
+    }
     const auto run = scenario_angles(loaded, s, &summary);
     const double e = run.size() == reference.size() ? test::max_difference(run, reference) : -1;
     // Where the largest error is: joint and output row.
@@ -469,6 +481,53 @@ TEST(StructuredJacobian, DISABLED_ExploreSettings) {
                 loaded.model.dof_names[joint_dof].c_str(), worst_row, summary.steps,
                 summary.rhs_evaluations, 1e3 * summary.wall_time,
                 summary.complete ? "" : " INCOMPLETE");
+  }
+}
+
+// Profiling aid (issue 8), not a check: which states limit the step size of a scenario. After
+// every accepted step, the state with the largest weighted local error (the error test's
+// RMS norm is over these) is counted; the table lists the states that were the limiter most
+// often, with the step sizes at those steps. Run with
+//   ALLMIN_EXPLORE_SCENARIO=braking build/tests/simulation/simulation_tests
+//     --gtest_also_run_disabled_tests --gtest_filter='*ExploreStepLimiters*'
+TEST(StructuredJacobian, DISABLED_ExploreStepLimiters) {
+  std::setvbuf(stdout, nullptr, _IONBF, 0);
+  const char* name = std::getenv("ALLMIN_EXPLORE_SCENARIO");
+  const LoadedScenario loaded =
+      load_scenario(std::string(ALLMIN_SCENARIO_DIR) + "/" + (name ? name : "braking") + ".yaml");
+  struct Limiter {
+    long steps = 0;
+    double step_sum = 0;
+  };
+  std::map<std::string, Limiter> limiters;
+  double last_t = 0;
+  long steps = 0;
+  const RunSummary summary =
+      run_scenario(loaded.model, loaded.scenario, "", nullptr, nullptr, [&](Simulation& sim) {
+        sim.set_step_observer([&, s = &sim](double t, const double*) {
+          const VecX e = s->integrator().weighted_local_errors();
+          if (e.size() == 0) return;
+          Eigen::Index worst = 0;
+          e.cwiseAbs().maxCoeff(&worst);
+          Limiter& l = limiters[state_name(loaded.model, static_cast<int>(worst))];
+          ++l.steps;
+          l.step_sum += t - last_t;
+          last_t = t;
+          ++steps;
+        });
+      });
+  std::vector<std::pair<std::string, Limiter>> sorted(limiters.begin(), limiters.end());
+  std::sort(sorted.begin(), sorted.end(),
+            [](const auto& a, const auto& b) { return a.second.steps > b.second.steps; });
+  std::printf("%ld steps, %ld rhs, %.3g s wall\n", summary.steps, summary.rhs_evaluations,
+              summary.wall_time);
+  for (size_t i = 0; i < sorted.size() && i < 25; ++i) {
+    std::printf("%-36s %6ld steps (%5.1f %%), mean step %.3g ms\n", sorted[i].first.c_str(),
+                sorted[i].second.steps,
+                100.0 * static_cast<double>(sorted[i].second.steps) /
+                    static_cast<double>(std::max(1L, steps)),
+                1e3 * sorted[i].second.step_sum /
+                    static_cast<double>(std::max(1L, sorted[i].second.steps)));
   }
 }
 
