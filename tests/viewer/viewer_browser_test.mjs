@@ -117,6 +117,24 @@ const area = (box) => (box.x1 - box.x0) * (box.y1 - box.y0);
   const red0 = count(front0, centre, isRed);
   check(green0 > 300 && red0 < 0.05 * green0, 'at t = 0 (a ~ 0) the muscles are green', `${green0} green, ${red0} red pixels`);
 
+  // Hover: the pointer on a muscle's pixels names that muscle (a name of the model file).
+  let hovered = '';
+  search: for (let y = centre.y0; y < centre.y1; y += 3) {
+    for (let x = centre.x0; x < centre.x1; x += 3) {
+      const i = 4 * (y * front0.width + x);
+      if (!isGreen(front0.data[i], front0.data[i + 1], front0.data[i + 2])) continue;
+      await page.mouse.move(x, y);
+      if (await page.locator('#tooltip').isVisible()) {
+        hovered = await page.locator('#tooltip').textContent();
+        break search;
+      }
+    }
+  }
+  const names = await page.evaluate(() => window.allminViewer.data.muscles.map((m) => m.name));
+  const hoveredName = hovered.split(':')[0];
+  check(names.includes(hoveredName) && /a = [0-9.]+, F = /.test(hovered), 'hovering a muscle names it', hovered);
+  await page.mouse.move(5, 5);
+
   // Move the slider as a user would, to the last frame (a ~ 1 after the ramp).
   const frames = await page.evaluate(() => window.allminViewer.data.nframe);
   await page.locator('#timeline').fill(String(frames - 1));

@@ -167,7 +167,8 @@ function showFrame(f) {
     }
     buffer.needsUpdate = true;
     geometry.instanceCount = Math.max(0, segments);
-    geometry.boundingSphere = null; // recomputed when a hover test needs it
+    geometry.boundingSphere = null; // bounds are recomputed when a hover test needs them
+    geometry.boundingBox = null;
     lineMaterials[m].color.copy(colourFor(muscleValue(f, m)));
   }
 }
@@ -308,7 +309,6 @@ renderer.domElement.addEventListener('pointermove', (e) => {
   const rect = renderer.domElement.getBoundingClientRect();
   pointer.set(((e.clientX - rect.left) / rect.width) * 2 - 1, -((e.clientY - rect.top) / rect.height) * 2 + 1);
   raycaster.setFromCamera(pointer, camera);
-  for (const line of muscleLines) if (!line.geometry.boundingSphere) line.geometry.computeBoundingSphere();
   const hit = raycaster.intersectObjects(muscleLines, false)[0];
   if (!hit) {
     tooltip.style.display = 'none';
