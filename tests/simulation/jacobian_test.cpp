@@ -502,9 +502,11 @@ TEST(StructuredJacobian, DISABLED_ExploreStepLimiters) {
   std::map<std::string, Limiter> limiters;
   double last_t = 0;
   long steps = 0;
+  IntegratorStats stats;
   const RunSummary summary =
       run_scenario(loaded.model, loaded.scenario, "", nullptr, nullptr, [&](Simulation& sim) {
         sim.set_step_observer([&, s = &sim](double t, const double*) {
+          stats = s->stats();
           const VecX e = s->integrator().weighted_local_errors();
           if (e.size() == 0) return;
           Eigen::Index worst = 0;
@@ -519,8 +521,12 @@ TEST(StructuredJacobian, DISABLED_ExploreStepLimiters) {
   std::vector<std::pair<std::string, Limiter>> sorted(limiters.begin(), limiters.end());
   std::sort(sorted.begin(), sorted.end(),
             [](const auto& a, const auto& b) { return a.second.steps > b.second.steps; });
-  std::printf("%ld steps, %ld rhs, %.3g s wall\n", summary.steps, summary.rhs_evaluations,
-              summary.wall_time);
+  std::printf(
+      "%ld steps, %ld rhs, %.3g s wall; %ld Jacobians, %ld Newton-matrix setups, %ld "
+      "Newton iterations, %ld convergence failures, %ld error-test failures\n",
+      summary.steps, summary.rhs_evaluations, summary.wall_time, stats.jacobian_evaluations,
+      stats.linear_setups, stats.nonlinear_iterations, stats.nonlinear_failures,
+      stats.error_test_failures);
   for (size_t i = 0; i < sorted.size() && i < 25; ++i) {
     std::printf("%-36s %6ld steps (%5.1f %%), mean step %.3g ms\n", sorted[i].first.c_str(),
                 sorted[i].second.steps,
