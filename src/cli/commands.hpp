@@ -53,6 +53,15 @@ int run_view(const ViewOptions& options);
 // or of a model's moment arms) with the interpreter and module found at configure time.
 int run_plot(const std::vector<std::string>& args);
 
+// `allmin export FORMAT [MODEL] -o FILE`: MuJoCo MJCF or OpenSim .osim (docs/interop.md).
+struct ExportOptions {
+  std::string format;       // mjcf or osim
+  std::string model;        // empty: the bundled model
+  std::string out;          // "-" for standard output
+  double timestep = 0.001;  // s, MJCF only
+};
+int run_export(const ExportOptions& options);
+
 // " (did you mean 'X'?)" for a near miss of `name` among `names`, else " (valid names: ...)".
 std::string name_hint(std::string_view name, const std::vector<std::string>& names);
 

@@ -74,6 +74,17 @@ int main(int argc, char** argv) {
   plot_cmd->set_help_flag();
   plot_cmd->prefix_command();
 
+  allmin::cli::ExportOptions export_options;
+  CLI::App* export_cmd = app.add_subcommand(
+      "export", "Write the model as MuJoCo MJCF (mjcf) or an OpenSim 4 model (osim)");
+  export_cmd->add_option("FORMAT", export_options.format, "mjcf or osim")->required();
+  export_cmd->add_option("MODEL", export_options.model,
+                         "Model file (default: the bundled allmin model)");
+  export_cmd->add_option("-o,--out", export_options.out, "Output file; '-' writes standard output")
+      ->required();
+  export_cmd->add_option("--timestep", export_options.timestep,
+                         "MJCF <option timestep> in s (default 0.001)");
+
   // After the subcommands, which would otherwise inherit it.
   app.footer(
       "Examples:\n"
@@ -83,6 +94,7 @@ int main(int argc, char** argv) {
       "  allmin simulate scenarios/arm-flexion.yaml -o results/arm-flexion\n"
       "  allmin view results/arm-flexion\n"
       "  allmin plot results/arm-flexion --what q,a\n"
+      "  allmin export mjcf -o allmin.xml\n"
       "Run 'allmin SUBCOMMAND --help' for the options of each subcommand.");
 
   CLI11_PARSE(app, argc, argv);
@@ -93,6 +105,7 @@ int main(int argc, char** argv) {
     if (simulate_cmd->parsed()) return allmin::cli::run_simulate(simulate);
     if (view_cmd->parsed()) return allmin::cli::run_view(view);
     if (plot_cmd->parsed()) return allmin::cli::run_plot(plot_cmd->remaining());
+    if (export_cmd->parsed()) return allmin::cli::run_export(export_options);
   } catch (const allmin::ModelError& e) {
     std::cerr << e.what() << '\n';
     return 1;

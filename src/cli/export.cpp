@@ -1,0 +1,44 @@
+// `allmin export FORMAT [MODEL] -o FILE`: the model as MuJoCo MJCF or an OpenSim 4 document.
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <iostream>
+#include <stdexcept>
+
+#include "cli/commands.hpp"
+#include "export/mjcf_export.hpp"
+#include "export/osim_export.hpp"
+#include "model/load_model.hpp"
+
+namespace allmin::cli {
+
+int run_export(const ExportOptions& options) {
+  const std::vector<std::string> formats = {"mjcf", "osim"};
+  if (options.format != "mjcf" && options.format != "osim") {
+    throw std::runtime_error("export: unknown format '" + options.format + "'" +
+                             name_hint(options.format, formats));
+  }
+  if (options.timestep <= 0) {
+    throw std::runtime_error("export: --timestep must be positive");
+  }
+  const std::string file = options.model.empty() ? bundled_model_path() : options.model;
+  const Model model = load_model(file);
+  MjcfOptions mjcf;
+  mjcf.timestep = options.timestep;
+  const std::string text = options.format == "mjcf" ? to_mjcf(model, mjcf) : to_osim(model);
+  if (options.out == "-") {
+    std::cout << text;
+    return 0;
+  }
+  std::ofstream out(options.out, std::ios::binary);
+  if (out) out << text;
+  out.close();
+  if (!out) {
+    throw std::runtime_error("export: cannot write '" + options.out +
+                             "' (-o): " + std::strerror(errno));
+  }
+  std::cout << "wrote " << options.out << " (" << options.format << ", model " << file << ")\n";
+  return 0;
+}
+
+}  // namespace allmin::cli
