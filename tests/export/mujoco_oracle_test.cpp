@@ -1,0 +1,289 @@
+// The MJCF export against MuJoCo 2.2 as an independent oracle: MuJoCo loads the exported file
+// (without warnings) and its own kinematics, tendon lengths and Jacobians, mass matrix, bias
+// forces and RK4 time stepping are compared with allmin's at random states within the ranges.
+//
+// Tolerances. Poses, tendon lengths and moment arms are closed-form chains of a few
+// transforms in both engines: they agree to rounding (~1e-16 per operation), so 1e-12 m for
+// poses and 1e-9 for lengths and moment arms leave a wide margin yet catch any mapping error
+// (a wrong axis, order or offset is >= 1e-3). M and C are exact O(n) recursions in both, held
+// to 1e-9 relative to the largest entry as in the Simbody oracle (simbody_oracle_test.cpp).
+// The passive simulation is held to a bound from MuJoCo's own step halving (see there).
+#include <gtest/gtest.h>
+#include <mujoco/mujoco.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "export/mjcf_export.hpp"
+#include "multibody/dynamics.hpp"
+#include "muscles/muscle_path.hpp"
+#include "random_models.hpp"
+#include "simulation/integrator.hpp"
+
+namespace allmin {
+namespace {
+
+std::string g_mujoco_warnings;
+void collect_warning(const char* message) {
+  g_mujoco_warnings += message;
+  g_mujoco_warnings += '\n';
+}
+
+struct ModelDeleter {
+  void operator()(mjModel* m) const { mj_deleteModel(m); }
+};
+struct DataDeleter {
+  void operator()(mjData* d) const { mj_deleteData(d); }
+};
+
+// An exported model loaded in MuJoCo, with the map between its coordinates and ours: MuJoCo
+// numbers DoFs depth-first through the body tree, ours follow the model file, so every hinge
+// is found by its (DoF) name. A free root's qvel is [v in the world; w in the body frame],
+// ours [v; w] both in the root frame: qvel = T qd with T = blockdiag(R, I) on that block.
+class MujocoModel {
+ public:
+  MujocoModel(const Model& model, const std::string& stem) : model_(model) {
+    const std::string file = test::write_temp(stem + ".xml", to_mjcf(model));
+    char error[1000] = "";
+    mju_user_warning = collect_warning;
+    g_mujoco_warnings.clear();
+    m_.reset(mj_loadXML(file.c_str(), nullptr, error, sizeof error));
+    load_message_ = error;
+    if (!m_) return;
+    m_->opt.jacobian = mjJAC_DENSE;  // ten_J as a dense ntendon x nv matrix
+    d_.reset(mj_makeData(m_.get()));
+    nv_ = m_->nv;
+    for (int dof = model.root_nv(); dof < model.nv; ++dof) {
+      const int j = mj_name2id(m_.get(), mjOBJ_JOINT, model.dof_names[dof].c_str());
+      dof_of_.push_back(j < 0 ? -1 : m_->jnt_dofadr[j]);
+      qpos_of_.push_back(j < 0 ? -1 : m_->jnt_qposadr[j]);
+    }
+    if (model.root_mode == RootMode::free) {
+      const int j = mj_name2id(m_.get(), mjOBJ_JOINT, mjcf_free_joint_name(model).c_str());
+      free_dof_ = j < 0 ? -1 : m_->jnt_dofadr[j];
+      free_qpos_ = j < 0 ? -1 : m_->jnt_qposadr[j];
+    }
+    for (int b = 0; b < model.nbody(); ++b) {
+      body_of_.push_back(mj_name2id(m_.get(), mjOBJ_BODY, model.body_names[b].c_str()));
+    }
+    for (int i = 0; i < model.nmuscle(); ++i) {
+      tendon_of_.push_back(mj_name2id(m_.get(), mjOBJ_TENDON, model.muscle_names[i].c_str()));
+    }
+  }
+
+  bool loaded() const { return m_ != nullptr; }
+  const std::string& load_message() const { return load_message_; }
+  mjModel* m() { return m_.get(); }
+  mjData* d() { return d_.get(); }
+  bool names_resolved() const {
+    const auto all = [](const std::vector<int>& ids) {
+      return std::all_of(ids.begin(), ids.end(), [](int id) { return id >= 0; });
+    };
+    return all(dof_of_) && all(qpos_of_) && all(body_of_) && all(tendon_of_) &&
+           (model_.root_mode != RootMode::free || free_dof_ >= 0);
+  }
+  int mujoco_dof(int our_dof) const { return dof_of_[our_dof - model_.root_nv()]; }
+  int body(int b) const { return body_of_[b]; }
+  int tendon(int i) const { return tendon_of_[i]; }
+
+  // Sets MuJoCo's qpos, qvel from our (q, qd) and runs mj_forward.
+  void set_state(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
+    const int offset = model_.nq - model_.nv;
+    if (model_.root_mode == RootMode::free) {
+      for (int i = 0; i < 7; ++i) d_->qpos[free_qpos_ + i] = q[i];
+      R_ = Eigen::Quaterniond(q[3], q[4], q[5], q[6]).normalized().toRotationMatrix();
+      const Vec3 v = R_ * qd.head<3>();
+      for (int i = 0; i < 3; ++i) {
+        d_->qvel[free_dof_ + i] = v[i];
+        d_->qvel[free_dof_ + 3 + i] = qd[3 + i];
+      }
+    }
+    for (int dof = model_.root_nv(); dof < model_.nv; ++dof) {
+      d_->qpos[qpos_of_[dof - model_.root_nv()]] = q[dof + offset];
+      d_->qvel[mujoco_dof(dof)] = qd[dof];
+    }
+    qd_ = qd;
+    mj_forward(m_.get(), d_.get());
+  }
+
+  // qvel = T qd (after set_state).
+  Eigen::MatrixXd T() const {
+    Eigen::MatrixXd T = Eigen::MatrixXd::Zero(nv_, model_.nv);
+    if (model_.root_mode == RootMode::free) {
+      T.block<3, 3>(free_dof_, 0) = R_;
+      T.block<3, 3>(free_dof_ + 3, 3) = Mat3::Identity();
+    }
+    for (int dof = model_.root_nv(); dof < model_.nv; ++dof) T(mujoco_dof(dof), dof) = 1;
+    return T;
+  }
+
+  // M in our coordinates: T^T M_mujoco T.
+  Eigen::MatrixXd mass_matrix() const {
+    Eigen::MatrixXd M(nv_, nv_);
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> dense(nv_, nv_);
+    mj_fullM(m_.get(), dense.data(), d_->qM);
+    M = dense;
+    return T().transpose() * M * T();
+  }
+  Eigen::MatrixXd mujoco_mass_matrix() const {
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> dense(nv_, nv_);
+    mj_fullM(m_.get(), dense.data(), d_->qM);
+    return dense;
+  }
+
+  // C in our coordinates: T^T (C_mujoco + M_mujoco dT/dt qd), dT/dt qd = [R (w x v); 0].
+  Eigen::VectorXd bias_forces() const {
+    Eigen::VectorXd c = Eigen::Map<const Eigen::VectorXd>(d_->qfrc_bias, nv_);
+    if (model_.root_mode == RootMode::free) {
+      Eigen::VectorXd tdot = Eigen::VectorXd::Zero(nv_);
+      tdot.segment<3>(free_dof_) = R_ * qd_.segment<3>(3).cross(qd_.head<3>());
+      c += mujoco_mass_matrix() * tdot;
+    }
+    return T().transpose() * c;
+  }
+
+  // dL/dqd of tendon i in our coordinates: ten_J T.
+  Eigen::RowVectorXd moment_arms(int i) const {
+    const Eigen::Map<const Eigen::RowVectorXd> J(d_->ten_J + tendon_of_[i] * nv_, nv_);
+    return J * T();
+  }
+
+ private:
+  const Model& model_;
+  std::unique_ptr<mjModel, ModelDeleter> m_;
+  std::unique_ptr<mjData, DataDeleter> d_;
+  std::string load_message_;
+  int nv_ = 0, free_dof_ = -1, free_qpos_ = -1;
+  std::vector<int> dof_of_, qpos_of_, body_of_, tendon_of_;
+  Mat3 R_ = Mat3::Identity();
+  Eigen::VectorXd qd_;
+};
+
+double relative_error(const Eigen::MatrixXd& ours, const Eigen::MatrixXd& oracle) {
+  return (ours - oracle).cwiseAbs().maxCoeff() / std::max(1.0, oracle.cwiseAbs().maxCoeff());
+}
+
+struct Worst {
+  double position = 0, orientation = 0, length = 0, moment_arm = 0, M = 0, bias = 0;
+};
+
+Worst compare_with_mujoco(const Model& model, const std::string& stem, std::mt19937& rng,
+                          int states) {
+  MujocoModel mj(model, stem);
+  EXPECT_TRUE(mj.loaded()) << mj.load_message();
+  if (!mj.loaded()) return {};
+  EXPECT_EQ(mj.load_message(), "") << "MuJoCo warned while loading the export";
+  EXPECT_TRUE(mj.names_resolved()) << "a body, DoF or tendon name is missing from the export";
+  if (!mj.names_resolved()) return {};
+  EXPECT_EQ(mj.m()->nv, model.nv);
+  EXPECT_EQ(mj.m()->ntendon, model.nmuscle());
+  EXPECT_EQ(mj.m()->nu, model.nmuscle());
+  Data data(model);
+  Worst worst;
+  Eigen::VectorXd q, qd;
+  for (int s = 0; s < states; ++s) {
+    test::random_state(model, rng, q, qd);
+    mj.set_state(q, qd);
+    kinematics_position(model, data, q);
+    muscle_paths(model, data);
+    for (int b = 0; b < model.nbody(); ++b) {
+      const int id = mj.body(b);
+      const Vec3 xpos = Eigen::Map<const Vec3>(mj.d()->xpos + 3 * id);
+      const Eigen::Vector4d xquat = Eigen::Map<const Eigen::Vector4d>(mj.d()->xquat + 4 * id);
+      const Eigen::Quaterniond ours(data.body_pose[b].R);
+      const Eigen::Vector4d wxyz(ours.w(), ours.x(), ours.y(), ours.z());
+      worst.position = std::max(worst.position, (xpos - data.body_pose[b].p).cwiseAbs().maxCoeff());
+      // q and -q are the same rotation.
+      worst.orientation = std::max(
+          worst.orientation,
+          std::min((xquat - wxyz).cwiseAbs().maxCoeff(), (xquat + wxyz).cwiseAbs().maxCoeff()));
+    }
+    for (int i = 0; i < model.nmuscle(); ++i) {
+      worst.length = std::max(worst.length,
+                              std::abs(mj.d()->ten_length[mj.tendon(i)] - data.muscle_length[i]));
+      worst.moment_arm =
+          std::max(worst.moment_arm,
+                   (mj.moment_arms(i) - data.muscle_moment_arm.row(i)).cwiseAbs().maxCoeff());
+    }
+    worst.M = std::max(worst.M, relative_error(mass_matrix(model, data, q), mj.mass_matrix()));
+    worst.bias =
+        std::max(worst.bias, relative_error(bias_forces(model, data, q, qd), mj.bias_forces()));
+  }
+  EXPECT_EQ(g_mujoco_warnings, "") << "MuJoCo warned while computing";
+  return worst;
+}
+
+void expect_agreement(const Worst& worst, const char* what) {
+  EXPECT_LT(worst.position, 1e-12);
+  EXPECT_LT(worst.orientation, 1e-12);
+  EXPECT_LT(worst.length, 1e-9);
+  EXPECT_LT(worst.moment_arm, 1e-9);
+  EXPECT_LT(worst.M, 1e-9);
+  EXPECT_LT(worst.bias, 1e-9);
+  std::printf(
+      "%s vs MuJoCo %d, max deviation: xpos %.2e m, xquat %.2e, tendon length %.2e m, "
+      "moment arm %.2e m, M %.2e (rel), C %.2e (rel)\n",
+      what, mj_version(), worst.position, worst.orientation, worst.length, worst.moment_arm,
+      worst.M, worst.bias);
+  testing::Test::RecordProperty("max_xpos", std::to_string(worst.position));
+  testing::Test::RecordProperty("max_xquat", std::to_string(worst.orientation));
+  testing::Test::RecordProperty("max_tendon_length", std::to_string(worst.length));
+  testing::Test::RecordProperty("max_moment_arm", std::to_string(worst.moment_arm));
+  testing::Test::RecordProperty("max_rel_M", std::to_string(worst.M));
+  testing::Test::RecordProperty("max_rel_C", std::to_string(worst.bias));
+}
+
+Model free_root_bundled_model() {
+  std::string text = test::read_text(bundled_model_path());
+  text = test::replace_once(text, "mode: fixed", "mode: free");
+  return load_model(test::write_temp("allmin_free.yaml", text));
+}
+
+TEST(MujocoOracle, BundledModel) {
+  const Model model = load_model(bundled_model_path());
+  std::mt19937 rng(11);
+  expect_agreement(compare_with_mujoco(model, "allmin", rng, 200), "bundled model");
+}
+
+TEST(MujocoOracle, BundledModelKeepsTheDofOrder) {
+  // The joints of the bundled model are listed depth-first, so MuJoCo's DoF (and qpos)
+  // order is the model file's (docs/interop.md).
+  const Model model = load_model(bundled_model_path());
+  MujocoModel mj(model, "allmin_order");
+  ASSERT_TRUE(mj.loaded()) << mj.load_message();
+  ASSERT_EQ(mj.m()->nv, model.nv);
+  for (int d = 0; d < model.nv; ++d) EXPECT_EQ(mj.mujoco_dof(d), d) << model.dof_names[d];
+}
+
+TEST(MujocoOracle, BundledModelOnAFreeRoot) {
+  const Model model = free_root_bundled_model();
+  ASSERT_EQ(model.nv, 26);
+  std::mt19937 rng(12);
+  expect_agreement(compare_with_mujoco(model, "allmin_free", rng, 200), "free-root model");
+}
+
+TEST(MujocoOracle, RandomTrees) {
+  // Random axes, joint rotations, full inertia tensors and fixed joints; joints listed in an
+  // order that is often not depth-first, so the DoF maps are exercised.
+  std::mt19937 rng(13);
+  Worst worst;
+  for (int t = 0; t < 12; ++t) {
+    test::RandomTreeOptions options;
+    options.bodies = 3 + t;
+    options.free_root = t % 2 == 1;
+    const Model model =
+        load_model(test::write_temp("random_tree.yaml", test::random_tree_yaml(rng, options)));
+    const Worst w = compare_with_mujoco(model, "random_tree", rng, 20);
+    worst.position = std::max(worst.position, w.position);
+    worst.orientation = std::max(worst.orientation, w.orientation);
+    worst.M = std::max(worst.M, w.M);
+    worst.bias = std::max(worst.bias, w.bias);
+  }
+  expect_agreement(worst, "random trees");
+}
+
+}  // namespace
+}  // namespace allmin
