@@ -287,3 +287,95 @@ TEST(MujocoOracle, RandomTrees) {
 
 }  // namespace
 }  // namespace allmin
+
+namespace allmin {
+namespace {
+
+// MuJoCo's RK4 from (q0, qd0) over `duration` at step h, without limits, springs, actuation
+// or contact; returns [q; qd] (fixed root: the coordinates map one to one).
+Eigen::VectorXd simulate_mujoco(MujocoModel& mj, const Model& model, const Eigen::VectorXd& q0,
+                                const Eigen::VectorXd& qd0, double h, double duration) {
+  mjModel* m = mj.m();
+  mjData* d = mj.d();
+  m->opt.timestep = h;
+  m->opt.integrator = mjINT_RK4;
+  m->opt.disableflags |= mjDSBL_LIMIT | mjDSBL_PASSIVE | mjDSBL_ACTUATION | mjDSBL_CONTACT;
+  mj_resetData(m, d);
+  mj.set_state(q0, qd0);
+  const long steps = std::lround(duration / h);
+  for (long s = 0; s < steps; ++s) mj_step(m, d);
+  Eigen::VectorXd y(2 * model.nv);
+  for (int dof = 0; dof < model.nv; ++dof) {
+    y[dof] = d->qpos[m->jnt_qposadr[mj_name2id(m, mjOBJ_JOINT, model.dof_names[dof].c_str())]];
+    y[model.nv + dof] = d->qvel[mj.mujoco_dof(dof)];
+  }
+  return y;
+}
+
+TEST(MujocoOracle, PassiveSimulation) {
+  // The bundled model falling freely about its joints (gravity only: no muscles, no limits)
+  // from random states. Reference: allmin's dynamics integrated by ARKODE's adaptive
+  // Dormand-Prince at rtol = atol = 1e-13, whose own error is below 1e-11 here (at 1e-12 the
+  // h = 1e-4 comparison below stalled at 1e-10; at 1e-13 it follows RK4's h^4 law).
+  //
+  // Bound. RK4's global error is e(h) = K h^4 + O(h^5), so MuJoCo at h and at h/2 differ by
+  // (1 - 1/16) K h^4, and e(h/2) = |y(h) - y(h/2)| / 15 to leading order (Richardson). The
+  // test requires |y_MuJoCo(h/2) - y_allmin| <= 2 |y(h) - y(h/2)| / 15 + 1e-10: any difference
+  // in the dynamics themselves that exceeds MuJoCo's discretisation error fails it. It also
+  // requires the error to fall at least 10x when h halves (16x for order 4), so the bound is
+  // not met merely because the two MuJoCo runs drift apart. At h = 1e-4 the h^4 law predicts
+  // e(h/2) / 5^4; allowed: twice that plus 1e-10 for the reference's own error.
+  const Model model = load_model(bundled_model_path());
+  MujocoModel mj(model, "allmin_sim");
+  ASSERT_TRUE(mj.loaded()) << mj.load_message();
+  Data data(model);
+  IntegratorSettings settings;
+  settings.kind = IntegratorKind::arkode_erk;
+  settings.rtol = 1e-13;
+  settings.atol = 1e-13;
+  const int nv = model.nv;
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(nv);
+  Integrator ours(
+      2 * nv,
+      [&](double, const double* y, double* ydot) {
+        const Eigen::Map<const Eigen::VectorXd> q(y, nv), qd(y + nv, nv);
+        Eigen::Map<Eigen::VectorXd>(ydot, nv) = qd;
+        Eigen::Map<Eigen::VectorXd>(ydot + nv, nv) = forward_dynamics(model, data, q, qd, zero);
+      },
+      settings);
+  constexpr double kDuration = 0.25, kStep = 1e-3;
+  std::mt19937 rng(14);
+  double worst_ratio = 1e300, worst_fine = 0, worst_coarse = 0, worst_fine_1e4 = 0;
+  for (int run = 0; run < 5; ++run) {
+    Eigen::VectorXd q, qd;
+    test::random_state(model, rng, q, qd);
+    Eigen::VectorXd y0(2 * nv), y_ours(2 * nv);
+    y0 << q, qd;
+    ours.reset(0, y0);
+    ours.advance_to(kDuration, y_ours);
+    const Eigen::VectorXd coarse = simulate_mujoco(mj, model, q, qd, kStep, kDuration);
+    const Eigen::VectorXd fine = simulate_mujoco(mj, model, q, qd, kStep / 2, kDuration);
+    const Eigen::VectorXd finest = simulate_mujoco(mj, model, q, qd, 1e-4, kDuration);
+    const double e_coarse = (coarse - y_ours).cwiseAbs().maxCoeff();
+    const double e_fine = (fine - y_ours).cwiseAbs().maxCoeff();
+    const double richardson = (coarse - fine).cwiseAbs().maxCoeff() / 15;
+    const double e_finest = (finest - y_ours).cwiseAbs().maxCoeff();
+    EXPECT_LE(e_fine, 2 * richardson + 1e-10) << "run " << run;
+    EXPECT_LE(e_finest, 2 * e_fine / 625 + 1e-10) << "run " << run;
+    EXPECT_GE(e_coarse / e_fine, 10.0) << "run " << run << ": RK4 should converge as h^4";
+    worst_ratio = std::min(worst_ratio, e_coarse / e_fine);
+    worst_coarse = std::max(worst_coarse, e_coarse);
+    worst_fine = std::max(worst_fine, e_fine);
+    worst_fine_1e4 = std::max(worst_fine_1e4, e_finest);
+  }
+  std::printf(
+      "passive simulation, %.2f s, max |MuJoCo RK4 - allmin| over q [rad] and qd [rad/s]: "
+      "h = %.0e s: %.2e, h = %.0e s: %.2e (smallest error ratio %.1f, 16 for order 4), "
+      "h = 1e-4 s: %.2e\n",
+      kDuration, kStep, worst_coarse, kStep / 2, worst_fine, worst_ratio, worst_fine_1e4);
+  RecordProperty("max_sim_deviation_h_5e-4", std::to_string(worst_fine));
+  RecordProperty("max_sim_deviation_h_1e-4", std::to_string(worst_fine_1e4));
+}
+
+}  // namespace
+}  // namespace allmin
