@@ -55,7 +55,8 @@ nlohmann::json to_json(const Model& m) {
   json dofs = json::array();
   for (int d = 0; d < m.ndof(); ++d) {
     dofs.push_back({{"name", m.dof_names[d]},
-                    {"joint", m.joint_names[m.dof_joint[d]]},
+                    // A free root's six DoFs belong to no joint.
+                    {"joint", m.dof_joint[d] < 0 ? json() : json(m.joint_names[m.dof_joint[d]])},
                     {"range_deg", {m.dof_range_lower[d] * kDeg, m.dof_range_upper[d] * kDeg}},
                     {"limit_law", m.dof_limit_law[d]},
                     {"limit_k", m.dof_limit_k[d]},
@@ -91,10 +92,10 @@ void print_text(const Model& m) {
   for (int d = 0; d < m.ndof(); ++d) {
     const int j = m.dof_joint[d];
     std::printf("%-4d %-22s %-16s %-10s %8.1f ... %6.1f   %s (k %g, d %g)\n", d,
-                m.dof_names[d].c_str(), m.joint_names[j].c_str(),
-                std::string(to_string(m.joint_type[j])).c_str(), m.dof_range_lower[d] * kDeg,
-                m.dof_range_upper[d] * kDeg, m.dof_limit_law[d].c_str(), m.dof_limit_k[d],
-                m.dof_limit_d[d]);
+                m.dof_names[d].c_str(), j < 0 ? "(root)" : m.joint_names[j].c_str(),
+                j < 0 ? "free" : std::string(to_string(m.joint_type[j])).c_str(),
+                m.dof_range_lower[d] * kDeg, m.dof_range_upper[d] * kDeg,
+                m.dof_limit_law[d].c_str(), m.dof_limit_k[d], m.dof_limit_d[d]);
   }
   if (m.nmuscle() == 0) return;
   std::printf("\n%-4s %-8s %-6s %-22s %9s %11s %7s %10s  %s\n", "#", "MTU", "type", "spans",

@@ -66,3 +66,17 @@ def test_directory_instead_of_file(cli, data):
     result = run(cli, "info", str(data))
     assert result.returncode == 1
     assert result.stderr.strip() == f"{data}: error: is a directory, not a model file"
+
+
+def test_info_on_a_free_root_model(cli, tmp_path):
+    # A free root's six DoFs belong to no joint (this used to crash `info`).
+    bundled = json.loads(run(cli, "info", "--json").stdout)["file"]
+    text = open(bundled).read().replace("mode: fixed", "mode: free")
+    path = tmp_path / "free.yaml"
+    path.write_text(text)
+    result = run(cli, "info", str(path))
+    assert result.returncode == 0, result.stderr
+    assert "pelvis_tx              (root)           free" in result.stdout
+    info = json.loads(run(cli, "info", "--json", str(path)).stdout)
+    assert info["dofs"][0]["name"] == "pelvis_tx" and info["dofs"][0]["joint"] is None
+    assert info["counts"]["dofs"] == 26
