@@ -171,7 +171,7 @@ class Writer {
   void write_joints() {
     out_ << "    <JointSet name=\"jointset\">\n      <objects>\n";
     write_root();
-    for (const int j : m_.joint_order) {
+    for (int j = 0; j < m_.njoint(); ++j) {  // file order: coordinates in DoF order
       const std::string name = escape(m_.joint_names[j]);
       const std::string parent = escape(m_.body_names[m_.joint_parent[j]]);
       const std::string child = escape(m_.body_names[m_.joint_child[j]]);
