@@ -197,7 +197,9 @@ class Writer {
         1 / m_.activation.M_H;  // Hatze's calcium dynamics, d gamma/dt = M_H (u - gamma)
     for (int i = 0; i < m_.nmuscle(); ++i) {
       const MuscleParameters& p = m_.muscle_params[i];
-      // MuJoCo's force-length bump is half its peak halfway between lmin and 1 (and 1 and lmax).
+      // MuJoCo's force-length bump is half its peak halfway between lmin and 1 (and 1 and
+      // lmax); its passive force is fpmax / 2 halfway between 1 and lmax (MuJoCo 2.2's
+      // mju_muscleBias), where it is matched to our PEE.
       const double lmin = 1 + 2 * export_detail::half_force_strain_ascending(p);
       const double lmax = 1 + 2 * export_detail::half_force_strain_descending(p);
       out_ << "    <muscle name=\"" << escape(m_.muscle_names[i]) << "\" tendon=\""
@@ -206,8 +208,8 @@ class Writer {
            << "\" range=\"" << num(kRangeLow) << ' ' << num(kRangeHigh) << "\" lmin=\"" << num(lmin)
            << "\" lmax=\"" << num(lmax) << "\" vmax=\""
            << num(export_detail::max_contraction_velocity(p)) << "\" fpmax=\""
-           << num(export_detail::parallel_force(p, lmax)) << "\" fvmax=\"" << num(p.F_e)
-           << "\" timeconst=\"" << num(tau) << ' ' << num(tau)
+           << num(2 * export_detail::parallel_force(p, 0.5 * (1 + lmax))) << "\" fvmax=\""
+           << num(p.F_e) << "\" timeconst=\"" << num(tau) << ' ' << num(tau)
            << "\" ctrllimited=\"true\" ctrlrange=\"0 1\"/>\n";
     }
     out_ << "  </actuator>\n";

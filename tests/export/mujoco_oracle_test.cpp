@@ -379,3 +379,49 @@ TEST(MujocoOracle, PassiveSimulation) {
 
 }  // namespace
 }  // namespace allmin
+
+namespace allmin {
+namespace {
+
+TEST(MujocoOracle, MuscleMapping) {
+  // The points where MuJoCo's rigid-tendon muscle is meant to agree with Haeufle et al.'s MTU
+  // under a rigid tendon (l_CE = L_MTU - l_SEE0, docs/interop.md), through MuJoCo's own
+  // muscle functions on the compiled model: F_max at the optimal length, half of it where
+  // exp(-|x / dW|^nu) = 1/2 on both limbs, no force at the maximum shortening velocity
+  // B_rel0 / A_rel0 l_CEopt/s, and our PEE force halfway between 1 and lmax (from the
+  // model's MTU constants).
+  const Model model = load_model(bundled_model_path());
+  MujocoModel mj(model, "allmin_muscles");
+  ASSERT_TRUE(mj.loaded()) << mj.load_message();
+  const mjModel* m = mj.m();
+  double worst = 0;
+  for (int i = 0; i < model.nmuscle(); ++i) {
+    const int a = mj_name2id(m, mjOBJ_ACTUATOR, model.muscle_names[i].c_str());
+    ASSERT_GE(a, 0) << model.muscle_names[i];
+    const MuscleParameters& p = model.muscle_params[i];
+    const MtuConstants& c = model.muscle_constants[i];
+    const mjtNum* range = m->actuator_lengthrange + 2 * a;
+    const mjtNum* gain = m->actuator_gainprm + mjNGAIN * a;
+    const mjtNum* bias = m->actuator_biasprm + mjNBIAS * a;
+    const double acc0 = m->actuator_acc0[a];
+    const auto length = [&](double l_rel) { return p.l_SEE0 + l_rel * p.l_CEopt; };
+    const auto check = [&](double mujoco, double expected) {
+      worst = std::max(worst, std::abs(mujoco - expected) / p.F_max);
+    };
+    check(mju_muscleGain(length(1), 0, range, acc0, gain), -p.F_max);
+    const double x_asc = p.dW_asc * std::pow(std::log(2.0), 1 / p.nu_asc);
+    const double x_des = p.dW_des * std::pow(std::log(2.0), 1 / p.nu_des);
+    check(mju_muscleGain(length(1 - x_asc), 0, range, acc0, gain), -0.5 * p.F_max);
+    check(mju_muscleGain(length(1 + x_des), 0, range, acc0, gain), -0.5 * p.F_max);
+    const double v_max = p.B_rel0 / p.A_rel0 * p.l_CEopt;
+    check(mju_muscleGain(length(1), -v_max, range, acc0, gain), 0);
+    const double mid = 0.5 * (1 + gain[5]);  // halfway between 1 and lmax
+    const double l_CE = mid * p.l_CEopt;
+    check(mju_muscleBias(length(mid), range, acc0, bias), -c.K_PEE * c.pow_PEE(l_CE - c.l_PEE0));
+  }
+  EXPECT_LT(worst, 1e-12);
+  std::printf("muscle mapping: max deviation at the matched points %.2e F_max\n", worst);
+}
+
+}  // namespace
+}  // namespace allmin
