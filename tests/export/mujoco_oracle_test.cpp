@@ -425,3 +425,53 @@ TEST(MujocoOracle, MuscleMapping) {
 
 }  // namespace
 }  // namespace allmin
+
+namespace allmin {
+namespace {
+
+TEST(MujocoOracle, DeflectionEllipsesBecomeTheirCentres) {
+  // A deflection ellipse with non-zero half-axes is exported as a site at its centre
+  // (docs/interop.md). Bound: our path passes through a point X of the ring's disc, |X - C| <=
+  // r = max half-axis (the rim point when it deflects, the crossing of the straight line
+  // with the disc when not), so by the triangle inequality the two lengths differ by <= 2 r.
+  Worst worst;
+  double worst_fraction = 0;  // of the bound 2 r
+  for (const char* ellipse :
+       {"{center: [0.03, 0, -0.28], half_axes: [0.08, 0.08]}",
+        "{center: [0.05, 0.01, -0.26], rpy: [20, -35, 10], half_axes: [0.012, 0.006]}",
+        "{center: [0.06, 0, -0.30], rpy: [0, 0, 0], half_axes: [0.01, 0.02]}"}) {
+    std::string text = test::read_text(test::data_path("good/two_link_arm.yaml"));
+    text = test::replace_once(
+        text,
+        "        - {body: upper_arm, ellipse: {center: [0.03, 0, -0.28], half_axes: [0, 0]}}\n",
+        std::string("        - {body: upper_arm, ellipse: ") + ellipse + "}\n");
+    const Model model = load_model(test::write_temp("arm_with_ellipse.yaml", text));
+    MujocoModel mj(model, "arm_with_ellipse");
+    ASSERT_TRUE(mj.loaded()) << mj.load_message();
+    EXPECT_EQ(mj.load_message(), "");
+    Data data(model);
+    std::mt19937 rng(15);
+    Eigen::VectorXd q, qd;
+    for (int s = 0; s < 100; ++s) {
+      test::random_state(model, rng, q, qd);
+      mj.set_state(q, qd);
+      kinematics_position(model, data, q);
+      muscle_paths(model, data);
+      for (int i = 0; i < model.nmuscle(); ++i) {
+        double bound = 0;
+        for (int k = 0; k < model.muscle_pathnum[i]; ++k) {
+          bound += 2 * model.path_points[model.muscle_pathadr[i] + k].half_axes.maxCoeff();
+        }
+        const double deviation = std::abs(mj.d()->ten_length[mj.tendon(i)] - data.muscle_length[i]);
+        EXPECT_LE(deviation, bound + 1e-12) << ellipse;
+        worst.length = std::max(worst.length, deviation);
+        if (bound > 0) worst_fraction = std::max(worst_fraction, deviation / bound);
+      }
+    }
+  }
+  std::printf("deflection ellipses as centre sites: max length deviation %.2e m (%.0f %% of 2 r)\n",
+              worst.length, 100 * worst_fraction);
+}
+
+}  // namespace
+}  // namespace allmin
