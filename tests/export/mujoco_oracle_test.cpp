@@ -32,6 +32,13 @@ void collect_warning(const char* message) {
   g_mujoco_warnings += '\n';
 }
 
+// Warnings MuJoCo counted in d (bad accelerations, instabilities, ...).
+int warning_count(const mjData* d) {
+  int n = 0;
+  for (int i = 0; i < mjNWARNING; ++i) n += d->warning[i].number;
+  return n;
+}
+
 struct ModelDeleter {
   void operator()(mjModel* m) const { mj_deleteModel(m); }
 };
@@ -213,6 +220,7 @@ Worst compare_with_mujoco(const Model& model, const std::string& stem, std::mt19
         std::max(worst.bias, relative_error(bias_forces(model, data, q, qd), mj.bias_forces()));
   }
   EXPECT_EQ(g_mujoco_warnings, "") << "MuJoCo warned while computing";
+  EXPECT_EQ(warning_count(mj.d()), 0);
   return worst;
 }
 
@@ -304,6 +312,7 @@ Eigen::VectorXd simulate_mujoco(MujocoModel& mj, const Model& model, const Eigen
   mj.set_state(q0, qd0);
   const long steps = std::lround(duration / h);
   for (long s = 0; s < steps; ++s) mj_step(m, d);
+  EXPECT_EQ(warning_count(d), 0);
   Eigen::VectorXd y(2 * model.nv);
   for (int dof = 0; dof < model.nv; ++dof) {
     y[dof] = d->qpos[m->jnt_qposadr[mj_name2id(m, mjOBJ_JOINT, model.dof_names[dof].c_str())]];
@@ -368,6 +377,7 @@ TEST(MujocoOracle, PassiveSimulation) {
     worst_fine = std::max(worst_fine, e_fine);
     worst_fine_1e4 = std::max(worst_fine_1e4, e_finest);
   }
+  EXPECT_EQ(g_mujoco_warnings, "");
   std::printf(
       "passive simulation, %.2f s, max |MuJoCo RK4 - allmin| over q [rad] and qd [rad/s]: "
       "h = %.0e s: %.2e, h = %.0e s: %.2e (smallest error ratio %.1f, 16 for order 4), "
