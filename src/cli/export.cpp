@@ -18,7 +18,7 @@ int run_export(const ExportOptions& options) {
     throw std::runtime_error("export: unknown format '" + options.format + "'" +
                              name_hint(options.format, formats));
   }
-  if (options.timestep <= 0) {
+  if (!(options.timestep > 0)) {
     throw std::runtime_error("export: --timestep must be positive");
   }
   const std::string file = options.model.empty() ? bundled_model_path() : options.model;

@@ -110,13 +110,8 @@ class Writer {
              << num(m_.dof_limit_d[d]) << "\" springref=\"" << num(m_.dof_limit_lower[d]) << "\"";
       } else {
         // A one-sided compliant limit has no MuJoCo equivalent: MuJoCo's own (soft
-        // constraint) limit at the thresholds.
-        out_ << " limited=\"true\"";
-        if (m_.dof_limit_lower[d] != m_.dof_range_lower[d] ||
-            m_.dof_limit_upper[d] != m_.dof_range_upper[d]) {
-          out_ << " range=\"" << num(m_.dof_limit_lower[d]) << ' ' << num(m_.dof_limit_upper[d])
-               << "\"";
-        }
+        // constraint) limit at the range.
+        out_ << " limited=\"true\"";  // thresholds = range (the other law form)
       }
       out_ << "/>\n";
     }

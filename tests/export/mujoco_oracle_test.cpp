@@ -18,6 +18,7 @@
 #include <string>
 
 #include "export/mjcf_export.hpp"
+#include "joint_limits/joint_limits.hpp"
 #include "multibody/dynamics.hpp"
 #include "muscles/muscle_path.hpp"
 #include "random_models.hpp"
@@ -481,6 +482,55 @@ TEST(MujocoOracle, DeflectionEllipsesBecomeTheirCentres) {
   }
   std::printf("deflection ellipses as centre sites: max length deviation %.2e m (%.0f %% of 2 r)\n",
               worst.length, 100 * worst_fraction);
+}
+
+}  // namespace
+}  // namespace allmin
+
+namespace allmin {
+namespace {
+
+TEST(MujocoOracle, LimitLaws) {
+  // Seed eq. 2 with zero thresholds is a spring-damper everywhere, exported as joint stiffness
+  // and damping: MuJoCo's passive forces equal our limit forces. Laws with thresholds at the
+  // range become MuJoCo limits there (inside the range both engines apply nothing).
+  const Model model = load_model(bundled_model_path());
+  MujocoModel mj(model, "allmin_limits");
+  ASSERT_TRUE(mj.loaded()) << mj.load_message();
+  std::mt19937 rng(16);
+  Eigen::VectorXd q, qd, ours(model.nv);
+  double worst = 0;
+  int springs = 0;
+  for (int s = 0; s < 100; ++s) {
+    test::random_state(model, rng, q, qd);
+    // The wrists' range is [0, 0], so random_state puts them at exactly 0, where eq. 2 as
+    // written (and ours) has no damping either (neither q < q_l nor q > q_u): move them off.
+    for (int d = 0; d < model.nv; ++d) {
+      if (model.dof_range_lower[d] == model.dof_range_upper[d]) {
+        q[d] = std::uniform_real_distribution<double>(-0.3, 0.3)(rng);
+      }
+    }
+    mj.set_state(q, qd);
+    joint_limit_forces(model, q, qd, ours);
+    for (int d = 0; d < model.nv; ++d) {
+      worst = std::max(worst, std::abs(mj.d()->qfrc_passive[mj.mujoco_dof(d)] - ours[d]) /
+                                  std::max(1.0, std::abs(ours[d])));
+    }
+  }
+  for (int d = 0; d < model.nv; ++d) {
+    const int j = mj_name2id(mj.m(), mjOBJ_JOINT, model.dof_names[d].c_str());
+    const bool spring = model.dof_limit_lower[d] == model.dof_limit_upper[d];
+    springs += spring;
+    EXPECT_EQ(mj.m()->jnt_limited[j], spring ? 0 : 1) << model.dof_names[d];
+    if (!spring) {
+      EXPECT_EQ(mj.m()->jnt_range[2 * j], model.dof_limit_lower[d]) << model.dof_names[d];
+      EXPECT_EQ(mj.m()->jnt_range[2 * j + 1], model.dof_limit_upper[d]) << model.dof_names[d];
+    }
+  }
+  EXPECT_EQ(springs, 6);  // lumbar and cervical (2 + 2), both wrists
+  EXPECT_LT(worst, 1e-12);
+  std::printf("limit laws: %d springs, max relative deviation of the passive forces %.2e\n",
+              springs, worst);
 }
 
 }  // namespace
