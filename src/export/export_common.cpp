@@ -50,6 +50,14 @@ std::string escape(std::string_view text) {
   return out;
 }
 
+std::string comment(std::string_view text) {
+  std::string out(text);
+  for (size_t at = out.find("--"); at != std::string::npos; at = out.find("--", at)) {
+    out.replace(at, 2, "- -");
+  }
+  return out;
+}
+
 std::string path_point_name(const Model& model, int muscle, int k) {
   const std::string& name = model.muscle_names[muscle];
   if (k == 0) return name + "_origin";

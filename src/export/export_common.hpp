@@ -18,6 +18,9 @@ std::string nums(const Eigen::Ref<const Eigen::VectorXd>& v);
 // `text` with &, <, >, " and ' replaced by their entities.
 std::string escape(std::string_view text);
 
+// `text` for inside an XML comment, which must not contain "--".
+std::string comment(std::string_view text);
+
 // Name of path point k (0-based, origin ... insertion) of `muscle`: <muscle>_origin,
 // <muscle>_deflection<i> (1-based), <muscle>_insertion.
 std::string path_point_name(const Model& model, int muscle, int k);

@@ -37,7 +37,8 @@ class Writer {
   Writer(const Model& model, const MjcfOptions& options) : m_(model), options_(options) {}
 
   std::string write() {
-    out_ << "<!-- " << escape(m_.name) << ", exported by allmin from " << escape(m_.source_file)
+    out_ << "<!-- " << export_detail::comment(m_.name) << ", exported by allmin from "
+         << export_detail::comment(m_.source_file)
          << ". Mapping and limits: allmin docs/interop.md. -->\n";
     out_ << "<mujoco model=\"" << escape(m_.name) << "\">\n";
     // Inertias come from <inertial> alone; geoms only draw. Lengthranges are given, so the

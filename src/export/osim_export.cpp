@@ -37,7 +37,8 @@ class Writer {
 
   std::string write() {
     out_ << "<?xml version=\"1.0\" encoding=\"UTF-8\" ?>\n"
-         << "<!-- " << escape(m_.name) << ", exported by allmin from " << escape(m_.source_file)
+         << "<!-- " << export_detail::comment(m_.name) << ", exported by allmin from "
+         << export_detail::comment(m_.source_file)
          << ". Mapping and limits: allmin docs/interop.md. -->\n"
          << "<OpenSimDocument Version=\"40000\">\n"
          << "  <Model name=\"" << escape(m_.name) << "\">\n"
