@@ -13,3 +13,17 @@ target_link_libraries(mujoco_oracle_tests PRIVATE allmin_lib GTest::gtest_main a
 target_compile_definitions(mujoco_oracle_tests PRIVATE
   ALLMIN_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
 gtest_discover_tests(mujoco_oracle_tests DISCOVERY_TIMEOUT 30)
+
+# The .osim export read into Simbody (the engine under OpenSim) with tinyxml2. Simbody 3.7's
+# headers do not compile as C++20 (see tests/multibody/CMakeLists.txt): C++17.
+find_package(Simbody REQUIRED CONFIG)
+find_package(tinyxml2 REQUIRED CONFIG)
+add_executable(osim_simbody_tests osim_simbody_test.cpp)
+set_target_properties(osim_simbody_tests PROPERTIES CXX_STANDARD 17)
+target_include_directories(osim_simbody_tests SYSTEM PRIVATE ${Simbody_INCLUDE_DIR})
+target_include_directories(osim_simbody_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+target_link_libraries(osim_simbody_tests PRIVATE allmin_lib GTest::gtest_main allmin_warnings
+                                                 ${Simbody_LIBRARIES} tinyxml2::tinyxml2)
+target_compile_definitions(osim_simbody_tests PRIVATE
+  ALLMIN_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
+gtest_discover_tests(osim_simbody_tests DISCOVERY_TIMEOUT 30)
