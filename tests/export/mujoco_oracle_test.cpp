@@ -225,18 +225,19 @@ Worst compare_with_mujoco(const Model& model, const std::string& stem, std::mt19
   return worst;
 }
 
-void expect_agreement(const Worst& worst, const char* what) {
+void expect_agreement(const Worst& worst, const char* what, bool with_muscles = true) {
   EXPECT_LT(worst.position, 1e-12);
   EXPECT_LT(worst.orientation, 1e-12);
   EXPECT_LT(worst.length, 1e-9);
   EXPECT_LT(worst.moment_arm, 1e-9);
   EXPECT_LT(worst.M, 1e-9);
   EXPECT_LT(worst.bias, 1e-9);
-  std::printf(
-      "%s vs MuJoCo %d, max deviation: xpos %.2e m, xquat %.2e, tendon length %.2e m, "
-      "moment arm %.2e m, M %.2e (rel), C %.2e (rel)\n",
-      what, mj_version(), worst.position, worst.orientation, worst.length, worst.moment_arm,
-      worst.M, worst.bias);
+  std::printf("%s vs MuJoCo %d, max deviation: xpos %.2e m, xquat %.2e, M %.2e (rel), C %.2e (rel)",
+              what, mj_version(), worst.position, worst.orientation, worst.M, worst.bias);
+  if (with_muscles) {
+    std::printf(", tendon length %.2e m, moment arm %.2e m", worst.length, worst.moment_arm);
+  }
+  std::printf("\n");
   testing::Test::RecordProperty("max_xpos", std::to_string(worst.position));
   testing::Test::RecordProperty("max_xquat", std::to_string(worst.orientation));
   testing::Test::RecordProperty("max_tendon_length", std::to_string(worst.length));
@@ -291,7 +292,7 @@ TEST(MujocoOracle, RandomTrees) {
     worst.M = std::max(worst.M, w.M);
     worst.bias = std::max(worst.bias, w.bias);
   }
-  expect_agreement(worst, "random trees");
+  expect_agreement(worst, "random trees (no muscles)", false);
 }
 
 }  // namespace

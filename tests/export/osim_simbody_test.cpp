@@ -272,15 +272,17 @@ Worst compare(const Model& model, std::mt19937& rng, int states) {
   return worst;
 }
 
-void expect_agreement(const Worst& worst, const char* what) {
+void expect_agreement(const Worst& worst, const char* what, bool with_muscles = true) {
   EXPECT_LT(worst.position, 1e-12);
   EXPECT_LT(worst.orientation, 1e-12);
   EXPECT_LT(worst.M, 1e-9);
   EXPECT_LT(worst.length, 1e-9);
   std::printf(
       "%s, .osim read into Simbody, max deviation: body position %.2e m, rotation %.2e, "
-      "M %.2e (rel), path length %.2e m\n",
-      what, worst.position, worst.orientation, worst.M, worst.length);
+      "M %.2e (rel)",
+      what, worst.position, worst.orientation, worst.M);
+  if (with_muscles) std::printf(", path length %.2e m", worst.length);
+  std::printf("\n");
   testing::Test::RecordProperty("max_position", std::to_string(worst.position));
   testing::Test::RecordProperty("max_rel_M", std::to_string(worst.M));
   testing::Test::RecordProperty("max_path_length", std::to_string(worst.length));
@@ -306,7 +308,7 @@ TEST(OsimSimbody, RandomTrees) {
     worst.orientation = std::max(worst.orientation, w.orientation);
     worst.M = std::max(worst.M, w.M);
   }
-  expect_agreement(worst, "random trees");
+  expect_agreement(worst, "random trees (no muscles)", false);
 }
 
 }  // namespace
