@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -48,6 +49,23 @@ void write_opensim_states(const Model& model, const fs::path& file, const std::v
   for (size_t i = 0; i < rows.size(); ++i) {
     sto << rows[i] << ((i + 1) % static_cast<size_t>(ncols) == 0 ? "\n" : "\t");
   }
+}
+
+// One CSV row of `precision` significant digits (as printf's %.*g): std::to_chars formats
+// several times faster than an ostream, which was a sixth of a braking run's instructions.
+void write_csv_row(std::ofstream& out, const std::vector<double>& values, int precision,
+                   std::string& line) {
+  line.clear();
+  char buffer[32];
+  for (size_t i = 0; i < values.size(); ++i) {
+    if (i) line += ',';
+    const auto end = std::to_chars(buffer, buffer + sizeof buffer, values[i],
+                                   std::chars_format::general, precision)
+                         .ptr;
+    line.append(buffer, end);
+  }
+  line += '\n';
+  out << line;
 }
 
 // The progress bar on a terminal: [#####.....]  45 %  0.225 / 0.500 s.
@@ -202,6 +220,7 @@ RunSummary run_scenario(const Model& model, const Scenario& scenario, const std:
   for (const TrackedPoint& p : scenario.points) summary.excursions.push_back({p.name});
   std::vector<Vec3> initial_points;
   std::vector<double> row(columns.size()), path_row(path_columns.size());
+  std::string line;  // one formatted CSV row, reused
   // The OpenSim states (written after the run, when the row count is known).
   std::vector<double> sto_rows;
   const auto record = [&](double t) {
@@ -257,8 +276,7 @@ RunSummary run_scenario(const Model& model, const Scenario& scenario, const std:
     row[c++] = e.kinetic;
     row[c++] = e.potential;
     if (files) {
-      for (size_t i = 0; i < row.size(); ++i) csv << (i ? "," : "") << row[i];
-      csv << "\n";
+      write_csv_row(csv, row, 12, line);
     }
     if (table) table->values.insert(table->values.end(), row.begin(), row.end());
     if (scenario.write_paths) {
@@ -272,8 +290,7 @@ RunSummary run_scenario(const Model& model, const Scenario& scenario, const std:
           path_row[k++] = d.path_point_active[point] ? 1 : 0;
         }
       if (files) {
-        for (size_t i = 0; i < path_row.size(); ++i) paths_csv << (i ? "," : "") << path_row[i];
-        paths_csv << "\n";
+        write_csv_row(paths_csv, path_row, 9, line);
       }
       if (table) {
         table->path_values.insert(table->path_values.end(), path_row.begin(), path_row.end());
