@@ -207,20 +207,9 @@ def results_model(results, model_path=None):
 
 def available(results):
     """The --what entries the folder has data for."""
-    have = []
-    if results.prefixed("q/"):
-        have.append("q")
-    if results.prefixed("a/"):
-        have.append("a")
-    if results.prefixed("f/"):
-        have.append("f")
-    if results.prefixed("contact/"):
-        have.append("contact")
-    if results.prefixed("energy/"):
-        have.append("energy")
-    if results.prefixed("point/"):
-        have.append("point")
-    return have
+    prefixes = (("q", "q/"), ("a", "a/"), ("f", "f/"), ("contact", "contact/"),
+                ("energy", "energy/"), ("point", "point/"))
+    return [what for what, prefix in prefixes if results.prefixed(prefix)]
 
 
 def parse_what(text, results):
