@@ -2,7 +2,7 @@
 find_package(Simbody CONFIG QUIET)
 
 add_executable(allmin_bench dynamics_bench.cpp muscles_bench.cpp simulation_bench.cpp
-  scenario_bench.cpp)
+  scenario_bench.cpp passive_motion.cpp)
 target_link_libraries(allmin_bench PRIVATE allmin_lib benchmark::benchmark_main allmin_warnings)
 target_include_directories(allmin_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_compile_definitions(allmin_bench PRIVATE ALLMIN_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"

@@ -139,6 +139,24 @@ class SimbodyTree {
     return udot_[0];
   }
 
+  // For time stepping (fixed roots): the system, and the default state (time 0) set to
+  // allmin's (q, qd); integrators copy it.
+  const SimTK::MultibodySystem& system() const { return system_; }
+  const SimTK::State& state_at(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
+    set_raw(q, &qd);
+    state_.setTime(0);
+    return state_;
+  }
+  // q of state `s` in allmin's DoF order (fixed roots).
+  void get_q(const SimTK::State& s, Eigen::VectorXd& q) const {
+    q.resize(model_.nv);
+    for (int d = 0; d < model_.nv; ++d) {
+      const int j = model_.dof_joint[d];
+      q[d] = mobods_[model_.joint_child[j]].getOneQ(
+          s, SimTK::MobilizerQIndex(d - model_.joint_dofadr[j]));
+    }
+  }
+
   double mass_matrix_raw(const Eigen::VectorXd& q) {
     set_raw(q, nullptr);
     system_.realize(state_, SimTK::Stage::Position);
