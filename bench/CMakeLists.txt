@@ -1,5 +1,8 @@
 # Google Benchmark suite: `build/bench/allmin_bench` (see bench/README.md).
 find_package(Simbody CONFIG QUIET)
+# MuJoCo (Debian libmujoco-dev 2.2 ships neither a CMake config nor a pkg-config file).
+find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h)
+find_library(MUJOCO_LIBRARY mujoco)
 
 add_executable(allmin_bench dynamics_bench.cpp muscles_bench.cpp simulation_bench.cpp
   scenario_bench.cpp passive_motion.cpp)
@@ -15,4 +18,11 @@ if(Simbody_FOUND)
   set_source_files_properties(simbody_peer_bench.cpp PROPERTIES COMPILE_OPTIONS "-std=c++17")
   target_include_directories(allmin_bench SYSTEM PRIVATE ${Simbody_INCLUDE_DIR})
   target_link_libraries(allmin_bench PRIVATE ${Simbody_LIBRARIES})
+endif()
+
+if(MUJOCO_INCLUDE_DIR AND MUJOCO_LIBRARY)
+  # MuJoCo 2.2 on the MJCF export, in the same executable (mujoco_peer_bench.cpp).
+  target_sources(allmin_bench PRIVATE mujoco_peer_bench.cpp)
+  target_include_directories(allmin_bench SYSTEM PRIVATE ${MUJOCO_INCLUDE_DIR})
+  target_link_libraries(allmin_bench PRIVATE ${MUJOCO_LIBRARY})
 endif()
