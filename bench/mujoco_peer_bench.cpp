@@ -16,6 +16,7 @@
 #include <benchmark/benchmark.h>
 #include <mujoco/mujoco.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -168,6 +169,12 @@ double mujoco_error(int integrator, long step_us) {
   return it->second;
 }
 
+// The fastest repetition, besides Google Benchmark's mean, median, stddev and cv: on a shared
+// machine, other jobs only ever add time (bench/peer_ratios.py --statistic min).
+double fastest(const std::vector<double>& v) {
+  return *std::min_element(v.begin(), v.end());
+}
+
 void time_per_step_counters(benchmark::State& state, long steps) {
   state.counters["s_per_step"] =
       benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsIterationInvariantRate |
@@ -192,6 +199,7 @@ void BM_Peer_MuJoCo_Passive(benchmark::State& state) {
 }
 BENCHMARK(BM_Peer_MuJoCo_Passive)
     ->ArgsProduct({{mjINT_EULER, mjINT_RK4}, {2000, 1000}, {1, 0}})
+    ->ComputeStatistics("min", fastest)
     ->Unit(benchmark::kMillisecond);
 
 // Args: {MuJoCo integrator, MuJoCo step in µs, ours (0 ERK, 1 fixed-step RK4)}.
@@ -223,6 +231,7 @@ void BM_Peer_Ours_MatchMuJoCo(benchmark::State& state) {
 }
 BENCHMARK(BM_Peer_Ours_MatchMuJoCo)
     ->ArgsProduct({{mjINT_EULER, mjINT_RK4}, {2000, 1000}, {0, 1}})
+    ->ComputeStatistics("min", fastest)
     ->Unit(benchmark::kMillisecond);
 
 // Cost only (different muscle model). Args: {integrator, step in µs}.
@@ -240,6 +249,7 @@ BENCHMARK(BM_Peer_MuJoCo_Muscles)
     ->Args({mjINT_EULER, 1000})
     ->Args({mjINT_RK4, 2000})
     ->Args({mjINT_RK4, 1000})
+    ->ComputeStatistics("min", fastest)
     ->Unit(benchmark::kMillisecond);
 
 // Context: our whole model from the same posture and velocities, muscles at their static
@@ -266,7 +276,11 @@ void BM_Peer_Ours_MusclesOn(benchmark::State& state) {
   state.SetLabel(std::string("muscles + limits on, ") + (state.range(0) == 1 ? "ERK" : "BDF") +
                  " rtol 1e-6 atol 1e-8");
 }
-BENCHMARK(BM_Peer_Ours_MusclesOn)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Peer_Ours_MusclesOn)
+    ->Arg(0)
+    ->Arg(1)
+    ->ComputeStatistics("min", fastest)
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace allmin::bench

@@ -9,6 +9,7 @@
 // report their errors (computed once, not timed); bench/README.md, "Peers".
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -20,6 +21,12 @@
 namespace allmin::bench {
 namespace {
 
+// The fastest repetition, besides Google Benchmark's mean, median, stddev and cv: on a shared
+// machine, other jobs only ever add time (bench/peer_ratios.py --statistic min).
+double fastest(const std::vector<double>& v) {
+  return *std::min_element(v.begin(), v.end());
+}
+
 void BM_Simbody_ForwardDynamics(benchmark::State& state) {
   const Model& model = bundled_model();
   const States& s = bundled_states();
@@ -30,7 +37,7 @@ void BM_Simbody_ForwardDynamics(benchmark::State& state) {
     i = (i + 1) % s.q.size();
   }
 }
-BENCHMARK(BM_Simbody_ForwardDynamics);
+BENCHMARK(BM_Simbody_ForwardDynamics)->ComputeStatistics("min", fastest);
 
 void BM_Simbody_MassMatrix(benchmark::State& state) {
   const Model& model = bundled_model();
@@ -115,7 +122,12 @@ void BM_Peer_Simbody_Passive(benchmark::State& state) {
   state.counters["steps"] = simbody.steps();  // of the last run
   state.counters["realizations"] = simbody.realizations();
 }
-BENCHMARK(BM_Peer_Simbody_Passive)->Arg(4)->Arg(6)->Arg(8)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Peer_Simbody_Passive)
+    ->Arg(4)
+    ->Arg(6)
+    ->Arg(8)
+    ->ComputeStatistics("min", fastest)
+    ->Unit(benchmark::kMillisecond);
 
 // Ours on the same motion, ERK at rtol = atol = 1e-k. Arg: k.
 void BM_Peer_Ours_Passive(benchmark::State& state) {
@@ -131,7 +143,12 @@ void BM_Peer_Ours_Passive(benchmark::State& state) {
   state.counters["rhs"] = static_cast<double>(stats.rhs_evaluations);
   state.SetLabel(describe(settings));
 }
-BENCHMARK(BM_Peer_Ours_Passive)->Arg(4)->Arg(6)->Arg(8)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Peer_Ours_Passive)
+    ->Arg(4)
+    ->Arg(6)
+    ->Arg(8)
+    ->ComputeStatistics("min", fastest)
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace allmin::bench
