@@ -17,6 +17,8 @@ struct RandomTreeOptions {
   int bodies = 8;
   bool free_root = false;
   bool allow_fixed = true;
+  bool chain = false;          // each body's parent is the one before it (an unbranched chain)
+  bool revolute_only = false;  // one DoF per joint
 };
 
 inline std::string random_tree_yaml(std::mt19937& rng, const RandomTreeOptions& options) {
@@ -62,8 +64,9 @@ inline std::string random_tree_yaml(std::mt19937& rng, const RandomTreeOptions& 
   std::uniform_int_distribution<int> type(0, options.allow_fixed ? 4 : 3);
   for (int b = 1; b < options.bodies; ++b) {
     const int parent = std::uniform_int_distribution<int>(0, b - 1)(rng);
-    const int t = type(rng);  // 0-1 revolute, 2-3 universal, 4 fixed
-    y << "  - name: j" << b << "\n    parent: b" << parent << "\n    child: b" << b
+    const int t = options.revolute_only ? 0 : type(rng);  // 0-1 revolute, 2-3 universal, 4 fixed
+    y << "  - name: j" << b << "\n    parent: b" << (options.chain ? b - 1 : parent)
+      << "\n    child: b" << b
       << "\n    location: " << vec(Eigen::Vector3d(u(rng), u(rng), u(rng)) * 0.3)
       << "\n    rpy: " << vec(Eigen::Vector3d(u(rng), u(rng), u(rng))) << "\n";
     if (t <= 1) {
