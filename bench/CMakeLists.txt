@@ -16,3 +16,18 @@ if(Simbody_FOUND)
   target_include_directories(allmin_bench SYSTEM PRIVATE ${Simbody_INCLUDE_DIR})
   target_link_libraries(allmin_bench PRIVATE ${Simbody_LIBRARIES})
 endif()
+
+# The accuracy-cost curve (bench/README.md): max joint-angle error against a tight-tolerance
+# reference (cached under the build folder) versus wall time, per integrator and tolerance.
+find_package(CLI11 REQUIRED)
+add_executable(allmin_accuracy_cost accuracy_cost.cpp)
+target_link_libraries(allmin_accuracy_cost PRIVATE allmin_lib CLI11::CLI11 allmin_warnings)
+target_compile_definitions(allmin_accuracy_cost PRIVATE
+  ALLMIN_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios"
+  ALLMIN_BENCH_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+  ALLMIN_DEFAULT_CACHE_DIR="${PROJECT_BINARY_DIR}/accuracy-reference")
+
+if(ALLMIN_TESTS)
+  # Smoke test only (the measurements are for scripts/bench, not CI): the tool starts.
+  add_test(NAME bench_accuracy_cost_help COMMAND allmin_accuracy_cost --help)
+endif()

@@ -1,0 +1,638 @@
+// The accuracy-cost curve of the integrators (issue 8, part 3): for each scenario, the maximum
+// joint-angle error of runs at a range of integrators and tolerances against a tight-tolerance
+// reference run, versus their wall time. Writes accuracy_cost.csv and accuracy_cost.md (and
+// with --plot accuracy_cost.png through Debian's matplotlib) into --out. See bench/README.md.
+//
+// The reference is CVODE BDF at rtol = atol = 1e-10 (--reference), except for braking and
+// braking-passive, where CVODE at 1e-9 or tighter crawls through the contact and friction
+// switches near t = 0.125 s with 1e-8 s steps: there it is fixed-step RK4 at h = 1e-6 s
+// (--reference-for). Each reference's own error is estimated by a "reference check" row (the
+// same method one notch coarser). References are cached in --cache, keyed by a hash of the
+// scenario's and its model's file text and the reference settings; missing ones run in
+// parallel threads (one per core) before any timed candidate; the candidates run one at a time.
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <mutex>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "scenario/run.hpp"
+#include "scenario/scenario.hpp"
+
+namespace fs = std::filesystem;
+
+namespace allmin {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+std::string read_text(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// FNV-1a, 64 bit: a hash that is the same for every build (unlike std::hash).
+std::uint64_t fnv1a(const std::string& text, std::uint64_t h = 1469598103934665603ULL) {
+  for (unsigned char c : text) {
+    h ^= c;
+    h *= 1099511628211ULL;
+  }
+  return h;
+}
+
+std::string format(const char* fmt, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, fmt, v);
+  return buf;
+}
+
+// The joint angles (result columns q/<dof> of the model's joint DoFs) at every output row.
+struct Angles {
+  std::vector<std::string> names;
+  std::vector<std::vector<double>> rows;
+};
+
+Angles run_angles(const LoadedScenario& loaded, const IntegratorSettings& settings,
+                  RunSummary& summary, const std::function<void(Simulation&)>& prepare = {}) {
+  Scenario s = loaded.scenario;
+  s.integrator = settings;
+  RunTable table;
+  summary = run_scenario(loaded.model, s, "", nullptr, &table, prepare);
+  Angles out;
+  std::vector<size_t> columns;
+  for (int dof = loaded.model.root_nv(); dof < loaded.model.nv; ++dof) {
+    const std::string name = "q/" + loaded.model.dof_names[dof];
+    const auto it = std::find(table.columns.begin(), table.columns.end(), name);
+    if (it == table.columns.end()) continue;
+    columns.push_back(static_cast<size_t>(it - table.columns.begin()));
+    out.names.push_back(loaded.model.dof_names[dof]);
+  }
+  const size_t width = table.columns.size();
+  for (size_t row = 0; width > 0 && (row + 1) * width <= table.values.size(); ++row) {
+    std::vector<double> q;
+    for (size_t c : columns) q.push_back(table.values[row * width + c]);
+    out.rows.push_back(std::move(q));
+  }
+  return out;
+}
+
+struct Reference {
+  Angles angles;
+  long steps = 0, rhs = 0;
+  double wall = 0;
+  bool cached = false;
+};
+
+constexpr char kMagic[] = "allmin-accuracy-reference/1";
+
+bool read_reference(const std::string& file, Reference& ref) {
+  std::ifstream in(file);
+  std::string magic;
+  size_t rows = 0, cols = 0;
+  if (!std::getline(in, magic) || magic != kMagic) return false;
+  if (!(in >> rows >> cols >> ref.steps >> ref.rhs >> ref.wall)) return false;
+  ref.angles.names.resize(cols);
+  for (std::string& n : ref.angles.names) in >> n;
+  ref.angles.rows.assign(rows, std::vector<double>(cols));
+  for (auto& row : ref.angles.rows) {
+    for (double& v : row) {
+      if (!(in >> v)) return false;
+    }
+  }
+  ref.cached = true;
+  return true;
+}
+
+void write_reference(const std::string& file, const Reference& ref) {
+  const std::string tmp = file + ".tmp";
+  {
+    std::ofstream out(tmp);
+    out.precision(17);
+    out << kMagic << "\n"
+        << ref.angles.rows.size() << " " << ref.angles.names.size() << " " << ref.steps << " "
+        << ref.rhs << " " << ref.wall << "\n";
+    for (const std::string& n : ref.angles.names) out << n << "\n";
+    for (const auto& row : ref.angles.rows) {
+      for (size_t i = 0; i < row.size(); ++i) out << (i ? " " : "") << row[i];
+      out << "\n";
+    }
+  }
+  fs::rename(tmp, file);
+}
+
+struct Candidate {
+  std::string integrator;  // cvode_bdf, cvode_bdf2 (max_order 2), arkode_erk, fixed_step
+  IntegratorSettings settings;
+  bool is_default = false;  // the scenario's own setting
+};
+
+std::string describe(const Candidate& c) {
+  const IntegratorSettings& s = c.settings;
+  if (s.kind == IntegratorKind::fixed_step) return "fixed_step h " + format("%.0e", s.fixed_step);
+  std::string out = std::string(to_string(s.kind));
+  if (s.kind == IntegratorKind::cvode_bdf) {
+    out += s.max_order == 0 ? " order<=5" : " order<=" + std::to_string(s.max_order);
+  }
+  return out + " rtol " + format("%.0e", s.rtol) + " atol " + format("%.0e", s.atol);
+}
+
+// "cvode:1e-10" (CVODE BDF at rtol = atol = 1e-10) or "rk4:1e-6" (fixed-step RK4, h = 1e-6 s).
+IntegratorSettings parse_reference(const std::string& spec) {
+  IntegratorSettings s;
+  s.max_steps = 100000000;
+  const size_t colon = spec.find(':');
+  const std::string kind = colon == std::string::npos ? "cvode" : spec.substr(0, colon);
+  const double value = std::stod(colon == std::string::npos ? spec : spec.substr(colon + 1));
+  if (kind == "cvode") {
+    s.rtol = s.atol = value;
+  } else if (kind == "rk4") {
+    s.kind = IntegratorKind::fixed_step;
+    s.fixed_step = value;
+  } else {
+    throw std::invalid_argument("reference '" + spec + "': use cvode:TOL or rk4:STEP");
+  }
+  return s;
+}
+
+std::string describe_reference(const IntegratorSettings& s) {
+  if (s.kind == IntegratorKind::fixed_step)
+    return "fixed-step RK4, h = " + format("%.0e", s.fixed_step) + " s";
+  return "CVODE BDF at rtol = atol = " + format("%.0e", s.rtol);
+}
+
+struct Result {
+  Candidate candidate;
+  bool complete = false;
+  std::string error;
+  double max_error = NAN;
+  std::string worst_joint;
+  double worst_time = 0;
+  std::vector<double> walls;
+  double wall = 0;  // median
+  long steps = 0, rhs = 0;
+  double simulated = 0;
+  bool pareto = false;
+};
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n == 0 ? NAN : n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+struct ScenarioRun {
+  std::string name, file;
+  IntegratorSettings reference_settings;
+  LoadedScenario loaded;
+  Reference reference;
+  std::string cache_file;
+  std::vector<Result> results;
+};
+
+std::vector<Candidate> candidates(const Scenario& s, const IntegratorSettings& reference,
+                                  const std::vector<double>& rtols,
+                                  const std::vector<double>& steps, double atol_ratio,
+                                  long max_steps) {
+  std::vector<Candidate> out;
+  Candidate own{"scenario", s.integrator, true};
+  out.push_back(own);
+  // The reference's own error, estimated by the same method one notch coarser: RK4 at twice the
+  // step (first order at the contact and friction switches, so the difference is about the
+  // error of the finer run), CVODE at 10 times the tolerance.
+  Candidate check{"reference-check", reference, false};
+  if (reference.kind == IntegratorKind::fixed_step) {
+    check.settings.fixed_step *= 2;
+  } else {
+    check.settings.rtol *= 10;
+    check.settings.atol *= 10;
+  }
+  out.push_back(check);
+  const auto add = [&](const std::string& integrator, IntegratorKind kind, int order, double rtol) {
+    Candidate c{integrator, IntegratorSettings{}, false};
+    c.settings.kind = kind;
+    c.settings.max_order = order;
+    c.settings.rtol = rtol;
+    c.settings.atol = rtol * atol_ratio;
+    c.settings.max_steps = max_steps;
+    out.push_back(c);
+  };
+  for (double rtol : rtols) add("cvode_bdf", IntegratorKind::cvode_bdf, 0, rtol);
+  for (double rtol : rtols) add("cvode_bdf2", IntegratorKind::cvode_bdf, 2, rtol);
+  for (double rtol : rtols) add("arkode_erk", IntegratorKind::arkode_erk, 0, rtol);
+  for (double h : steps) {
+    Candidate c{"fixed_step", IntegratorSettings{}, false};
+    c.settings.kind = IntegratorKind::fixed_step;
+    c.settings.fixed_step = h;
+    c.settings.max_steps = max_steps;
+    out.push_back(c);
+  }
+  return out;
+}
+
+void compare(const Angles& run, const Reference& ref, double output_rate, Result& r) {
+  if (run.rows.size() != ref.angles.rows.size() || run.names != ref.angles.names) {
+    r.max_error = NAN;
+    return;
+  }
+  r.max_error = 0;
+  for (size_t k = 0; k < run.rows.size(); ++k) {
+    for (size_t j = 0; j < run.rows[k].size(); ++j) {
+      const double e = std::abs(run.rows[k][j] - ref.angles.rows[k][j]);
+      if (!(e <= r.max_error)) {  // also catches NaN
+        r.max_error = std::isnan(e) ? INFINITY : e;
+        r.worst_joint = run.names[j];
+        r.worst_time = static_cast<double>(k) / output_rate;
+      }
+    }
+  }
+}
+
+void mark_pareto(std::vector<Result>& results) {
+  for (Result& a : results) {
+    a.pareto = a.complete && std::isfinite(a.max_error);
+    for (const Result& b : results) {
+      if (&a == &b || !b.complete || !std::isfinite(b.max_error)) continue;
+      if (b.wall <= a.wall && b.max_error <= a.max_error &&
+          (b.wall < a.wall || b.max_error < a.max_error)) {
+        a.pareto = false;
+        break;
+      }
+    }
+  }
+}
+
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+void write_csv(const std::string& file, const std::vector<ScenarioRun>& runs) {
+  std::ofstream out(file);
+  out.precision(6);
+  out << "scenario,integrator,kind,max_order,rtol,atol,fixed_step,setting,is_default,complete,"
+         "max_error_rad,worst_joint,worst_time_s,wall_s,wall_min_s,repetitions,steps,rhs,"
+         "real_time_factor,time_vs_default,pareto,error\n";
+  for (const ScenarioRun& sr : runs) {
+    double default_wall = NAN;
+    for (const Result& r : sr.results)
+      if (r.candidate.is_default) default_wall = r.wall;
+    for (const Result& r : sr.results) {
+      const IntegratorSettings& s = r.candidate.settings;
+      const bool fixed = s.kind == IntegratorKind::fixed_step;
+      out << sr.name << "," << r.candidate.integrator << "," << to_string(s.kind) << ","
+          << s.max_order << "," << (fixed ? NAN : s.rtol) << "," << (fixed ? NAN : s.atol) << ","
+          << (fixed ? s.fixed_step : NAN) << "," << csv_field(describe(r.candidate)) << ","
+          << (r.candidate.is_default ? 1 : 0) << "," << (r.complete ? 1 : 0) << "," << r.max_error
+          << "," << r.worst_joint << "," << r.worst_time << "," << r.wall << ","
+          << *std::min_element(r.walls.begin(), r.walls.end()) << "," << r.walls.size() << ","
+          << r.steps << "," << r.rhs << "," << (r.wall > 0 ? r.simulated / r.wall : 0) << ","
+          << r.wall / default_wall << "," << (r.pareto ? 1 : 0) << "," << csv_field(r.error)
+          << "\n";
+    }
+  }
+}
+
+std::string sci(double v) {
+  if (std::isnan(v)) return "–";
+  if (std::isinf(v)) return "∞";
+  return format("%.2g", v);
+}
+
+// The cheapest complete run within `bound` rad, or nullptr.
+const Result* cheapest_within(const std::vector<Result>& results, double bound) {
+  const Result* best = nullptr;
+  for (const Result& r : results) {
+    if (r.complete && r.max_error <= bound && (!best || r.wall < best->wall)) best = &r;
+  }
+  return best;
+}
+
+void write_markdown(const std::string& file, const std::vector<ScenarioRun>& runs,
+                    int repetitions) {
+  std::ofstream out(file);
+  out << "Maximum joint-angle error over the output rows against a CVODE BDF reference run "
+         "(its tolerance per scenario below), versus the run's wall time (median of up to "
+      << repetitions
+      << " runs; `run_scenario` without files). Time ratios are against the scenario's own "
+         "setting measured in the same run (< 1: faster). ★ marks the accuracy–cost front (no "
+         "other setting is both faster and more accurate). adaptive tolerances: atol = "
+         "rtol / 100.\n\n";
+  for (const ScenarioRun& sr : runs) {
+    double default_wall = NAN, default_error = NAN;
+    for (const Result& r : sr.results) {
+      if (r.candidate.is_default) default_wall = r.wall, default_error = r.max_error;
+    }
+    out << "#### " << sr.name << " (" << sr.loaded.scenario.duration << " s simulated)\n\n";
+    out << "Reference: " << describe_reference(sr.reference_settings) << ", " << sr.reference.steps
+        << " steps, " << sr.reference.rhs << " right-hand sides, "
+        << format("%.0f", sr.reference.wall) << " s" << (sr.reference.cached ? " (cached)" : "")
+        << ". The scenario's own setting: " << describe(sr.results.front().candidate) << ", error "
+        << sci(default_error) << " rad, " << format("%.1f", 1e3 * default_wall) << " ms.\n\n";
+    out << "| integrator | setting | max error [rad] | worst joint (t) | wall [ms] | "
+           "× own setting | real-time factor | steps | RHS |\n"
+        << "|---|---|---|---|---|---|---|---|---|\n";
+    for (const Result& r : sr.results) {
+      const IntegratorSettings& s = r.candidate.settings;
+      std::string setting;
+      if (s.kind == IntegratorKind::fixed_step) {
+        setting = "h " + format("%.0e", s.fixed_step);
+      } else {
+        setting = "rtol " + format("%.0e", s.rtol) + ", atol " + format("%.0e", s.atol);
+        if (s.kind == IntegratorKind::cvode_bdf)
+          setting += s.max_order ? ", order ≤ " + std::to_string(s.max_order) : "";
+      }
+      const std::string name = r.candidate.is_default
+                                   ? "**own** (" + std::string(to_string(s.kind)) + ")"
+                               : r.candidate.integrator == "cvode_bdf2" ? "cvode_bdf, order ≤ 2"
+                               : r.candidate.integrator == "reference-check"
+                                   ? "reference check (" + std::string(to_string(s.kind)) + ")"
+                                   : r.candidate.integrator;
+      out << "| " << name << " | " << setting << " | ";
+      if (!r.complete) {
+        out << "failed | " << csv_field(r.error.substr(0, 60)) << " | "
+            << format("%.1f", 1e3 * r.wall) << " | " << format("%.2f", r.wall / default_wall)
+            << " | – | " << r.steps << " | " << r.rhs << " |\n";
+        continue;
+      }
+      out << sci(r.max_error) << (r.pareto ? " ★" : "") << " | " << r.worst_joint << " ("
+          << format("%.3g", r.worst_time) << " s) | " << format("%.1f", 1e3 * r.wall) << " | "
+          << format("%.2f", r.wall / default_wall) << " | " << format("%.1f", r.simulated / r.wall)
+          << "× | " << r.steps << " | " << r.rhs << " |\n";
+    }
+    out << "\n";
+    for (double bound : {1e-3, 1e-4}) {
+      if (const Result* best = cheapest_within(sr.results, bound)) {
+        out << "Cheapest within " << sci(bound) << " rad: " << describe(best->candidate) << " ("
+            << sci(best->max_error) << " rad, " << format("%.1f", 1e3 * best->wall) << " ms, "
+            << format("%.2f", best->wall / default_wall) << "× the own setting's time).\n";
+      } else {
+        out << "No setting within " << sci(bound) << " rad.\n";
+      }
+      out << "\n";
+    }
+  }
+}
+
+std::string resolve_scenario(const std::string& arg) {
+  if (arg.find('/') != std::string::npos || arg.ends_with(".yaml")) return arg;
+  return std::string(ALLMIN_SCENARIO_DIR) + "/" + arg + ".yaml";
+}
+
+std::vector<double> parse_list(const std::string& text) {
+  std::vector<double> out;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    if (!item.empty()) out.push_back(std::stod(item));
+  }
+  return out;
+}
+
+int run(int argc, char** argv) {
+  CLI::App app{
+      "allmin_accuracy_cost: max joint-angle error against a tight-tolerance reference versus "
+      "wall time, per integrator and tolerance (issue 8). Writes accuracy_cost.csv and "
+      "accuracy_cost.md (and accuracy_cost.png with --plot) into --out."};
+  std::vector<std::string> scenario_args{"braking", "arm-flexion"};
+  std::string out_dir = "build/perf", cache_dir = ALLMIN_DEFAULT_CACHE_DIR;
+  std::string reference_default = "cvode:1e-10";
+  double atol_ratio = 0.01;
+  int repetitions = 3;
+  double repeat_below = 5;
+  long max_steps = 20000;
+  std::string rtol_list = "1e-3,1e-4,1e-5,1e-6,1e-7,1e-8";
+  std::string step_list = "2e-4,1e-4,5e-5,2e-5,1e-5";
+  bool regenerate = false, plot = false, quick = false, reference_only = false;
+  // CVODE at rtol <= 1e-9 crawls through braking's contact and friction switches near
+  // t = 0.125 s (steps of 1e-8 s; not done after 10 minutes): fixed-step RK4 there.
+  std::vector<std::string> reference_overrides{"braking=rk4:1e-6", "braking-passive=rk4:1e-6"};
+  app.add_option("-s,--scenario", scenario_args,
+                 "scenario names (scenarios/<name>.yaml) or files; default braking, arm-flexion");
+  app.add_option("-o,--out", out_dir, "output folder (created)")->capture_default_str();
+  app.add_option("--cache", cache_dir, "reference cache folder")->capture_default_str();
+  app.add_option("--reference", reference_default,
+                 "the reference run: cvode:TOL (CVODE BDF, rtol = atol = TOL) or rk4:STEP "
+                 "(fixed-step RK4)")
+      ->capture_default_str();
+  app.add_option("--reference-for", reference_overrides,
+                 "NAME=SPEC: another reference for scenario NAME (repeatable)");
+  app.add_option("--rtol", rtol_list, "adaptive integrators' rtols, comma-separated")
+      ->capture_default_str();
+  app.add_option("--atol-ratio", atol_ratio, "atol = rtol * this")->capture_default_str();
+  app.add_option("--steps", step_list, "fixed_step step sizes [s], comma-separated")
+      ->capture_default_str();
+  app.add_option("-r,--repetitions", repetitions, "timed runs per setting (median)")
+      ->capture_default_str();
+  app.add_option("--repeat-below", repeat_below,
+                 "repeat a setting only if its first run took less than this [s]")
+      ->capture_default_str();
+  app.add_option("--max-steps", max_steps,
+                 "a candidate fails after this many internal steps between two output rows "
+                 "(CVODE at tight tolerances crawls through braking's contact switches)")
+      ->capture_default_str();
+  app.add_flag("--quick", quick, "one timed run per setting (for development)");
+  app.add_flag("--regenerate", regenerate, "recompute the references even if cached");
+  app.add_flag("--reference-only", reference_only, "compute or check the references and stop");
+  app.add_flag("--plot", plot, "also accuracy_cost.png (/usr/bin/python3 + matplotlib)");
+  CLI11_PARSE(app, argc, argv);
+  if (quick) repetitions = 1;
+  repetitions = std::max(1, repetitions);
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);
+  const auto start = Clock::now();
+
+  std::vector<ScenarioRun> runs;
+  fs::create_directories(cache_dir);
+  for (const std::string& arg : scenario_args) {
+    ScenarioRun sr;
+    sr.file = resolve_scenario(arg);
+    sr.name = fs::path(sr.file).stem().string();
+    sr.loaded = load_scenario(sr.file);
+    std::string spec = reference_default;
+    for (const std::string& o : reference_overrides) {
+      const size_t eq = o.find('=');
+      if (eq == std::string::npos) throw std::invalid_argument("--reference-for " + o);
+      if (o.substr(0, eq) == sr.name) spec = o.substr(eq + 1);
+    }
+    sr.reference_settings = parse_reference(spec);
+    std::ostringstream key;
+    key << read_text(sr.file) << "\n--model--\n"
+        << read_text(sr.loaded.scenario.model_file) << "\n--reference--\n"
+        << describe_reference(sr.reference_settings);
+    char hex[17];
+    std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(fnv1a(key.str())));
+    sr.cache_file = (fs::path(cache_dir) / (sr.name + "-" + hex + ".txt")).string();
+    runs.push_back(std::move(sr));
+  }
+
+  // References: cached, else computed in parallel (one thread per scenario, at most one per
+  // core at a time), with progress every few seconds.
+  std::vector<size_t> missing;
+  for (size_t i = 0; i < runs.size(); ++i) {
+    if (!regenerate && read_reference(runs[i].cache_file, runs[i].reference)) {
+      std::printf("reference %s (%s): cached (%s; %ld steps, %.0f s when computed)\n",
+                  runs[i].name.c_str(), describe_reference(runs[i].reference_settings).c_str(),
+                  runs[i].cache_file.c_str(), runs[i].reference.steps, runs[i].reference.wall);
+    } else {
+      missing.push_back(i);
+    }
+  }
+  if (!missing.empty()) {
+    struct Progress {
+      std::atomic<double> t{0}, step{0};
+      std::atomic<long> steps{0};
+    };
+    std::vector<Progress> progress(runs.size());
+    std::vector<std::atomic<bool>> finished(runs.size());
+    for (auto& f : finished) f = false;
+    std::atomic<size_t> next{0};
+    std::mutex print;
+    const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+    const size_t nthreads = std::min<size_t>(missing.size(), cores);
+    std::printf("reference: computing %zu on %zu thread(s)\n", missing.size(), nthreads);
+    std::vector<std::thread> threads;
+    for (size_t t = 0; t < nthreads; ++t) {
+      threads.emplace_back([&] {
+        for (size_t k; (k = next++) < missing.size();) {
+          ScenarioRun& sr = runs[missing[k]];
+          Progress& p = progress[missing[k]];
+          RunSummary summary;
+          const auto t0 = Clock::now();
+          const IntegratorSettings& tight = sr.reference_settings;
+          // The observer makes CVODE return after every step (ONE_STEP mode); the solution is
+          // the same up to round-off.
+          sr.reference.angles = run_angles(sr.loaded, tight, summary, [&](Simulation& sim) {
+            sim.set_step_observer([&p](double time, const double*) {
+              p.step = time - p.t;
+              p.t = time;
+              ++p.steps;
+            });
+          });
+          sr.reference.steps = summary.steps;
+          sr.reference.rhs = summary.rhs_evaluations;
+          sr.reference.wall = seconds_since(t0);
+          finished[missing[k]] = true;
+          std::lock_guard lock(print);
+          if (!summary.complete) {
+            std::printf("reference %s FAILED: %s\n", sr.name.c_str(), summary.error.c_str());
+            continue;
+          }
+          write_reference(sr.cache_file, sr.reference);
+          std::printf("reference %s: done, %ld steps, %ld rhs, %.0f s -> %s\n", sr.name.c_str(),
+                      summary.steps, summary.rhs_evaluations, sr.reference.wall,
+                      sr.cache_file.c_str());
+        }
+      });
+    }
+    // Progress lines until every missing reference has finished.
+    double last = 0;
+    for (;;) {
+      bool all = true;
+      for (size_t i : missing) all = all && finished[i];
+      if (all) break;
+      std::this_thread::sleep_for(std::chrono::milliseconds(200));
+      if (seconds_since(start) - last < 10) continue;
+      last = seconds_since(start);
+      std::lock_guard lock(print);
+      std::printf("reference: %.0f s elapsed:", last);
+      for (size_t i : missing) {
+        if (finished[i]) {
+          std::printf("  %s done;", runs[i].name.c_str());
+          continue;
+        }
+        std::printf("  %s t = %.4f of %g s (%.0f %%), %ld steps, last step %.2g s;",
+                    runs[i].name.c_str(), progress[i].t.load(), runs[i].loaded.scenario.duration,
+                    100 * progress[i].t / runs[i].loaded.scenario.duration,
+                    progress[i].steps.load(), progress[i].step.load());
+      }
+      std::printf("\n");
+    }
+    for (std::thread& t : threads) t.join();
+    for (size_t i : missing) {
+      if (runs[i].reference.angles.rows.empty()) return 1;
+    }
+  }
+  if (reference_only) return 0;
+
+  // The candidates, one at a time.
+  const std::vector<double> rtols = parse_list(rtol_list), steps = parse_list(step_list);
+  for (ScenarioRun& sr : runs) {
+    const std::vector<Candidate> list =
+        candidates(sr.loaded.scenario, sr.reference_settings, rtols, steps, atol_ratio, max_steps);
+    {  // an untimed warm-up run of the scenario's own setting (caches, page faults)
+      RunSummary warm_up;
+      run_angles(sr.loaded, list.front().settings, warm_up);
+    }
+    for (size_t i = 0; i < list.size(); ++i) {
+      Result r;
+      r.candidate = list[i];
+      for (int rep = 0; rep < repetitions; ++rep) {
+        RunSummary summary;
+        const Angles angles = run_angles(sr.loaded, r.candidate.settings, summary);
+        r.walls.push_back(summary.wall_time);
+        if (rep == 0) {
+          r.complete = summary.complete;
+          r.error = summary.error;
+          r.steps = summary.steps;
+          r.rhs = summary.rhs_evaluations;
+          r.simulated = summary.simulated_time;
+          if (r.complete) compare(angles, sr.reference, sr.loaded.scenario.output_rate, r);
+        }
+        if (!r.complete || summary.wall_time > repeat_below) break;
+      }
+      r.wall = median(r.walls);
+      std::printf(
+          "[%s %zu/%zu] %-44s %s rad  %8.1f ms (%zu run%s)%s\n", sr.name.c_str(), i + 1,
+          list.size(), (describe(r.candidate) + (r.candidate.is_default ? " (own)" : "")).c_str(),
+          r.complete ? sci(r.max_error).c_str() : "failed", 1e3 * r.wall, r.walls.size(),
+          r.walls.size() == 1 ? "" : "s", r.complete ? "" : ("  " + r.error.substr(0, 80)).c_str());
+      sr.results.push_back(std::move(r));
+    }
+    mark_pareto(sr.results);
+  }
+
+  fs::create_directories(out_dir);
+  const std::string csv = (fs::path(out_dir) / "accuracy_cost.csv").string();
+  const std::string md = (fs::path(out_dir) / "accuracy_cost.md").string();
+  write_csv(csv, runs);
+  write_markdown(md, runs, repetitions);
+  std::printf("wrote %s and %s (%.0f s)\n", csv.c_str(), md.c_str(), seconds_since(start));
+  if (plot) {
+    const std::string png = (fs::path(out_dir) / "accuracy_cost.png").string();
+    const std::string command = std::string("/usr/bin/python3 '") + ALLMIN_BENCH_DIR +
+                                "/plot_accuracy_cost.py' '" + csv + "' '" + png + "'";
+    if (std::system(command.c_str()) != 0) {
+      std::fprintf(stderr, "plot failed: %s\n", command.c_str());
+      return 1;
+    }
+    std::printf("wrote %s\n", png.c_str());
+  }
+  return 0;
+}
+
+}  // namespace
+}  // namespace allmin
+
+int main(int argc, char** argv) {
+  try {
+    return allmin::run(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "allmin_accuracy_cost: %s\n", e.what());
+    return 1;
+  }
+}
