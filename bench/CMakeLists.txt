@@ -27,7 +27,19 @@ target_compile_definitions(allmin_accuracy_cost PRIVATE
   ALLMIN_BENCH_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   ALLMIN_DEFAULT_CACHE_DIR="${PROJECT_BINARY_DIR}/accuracy-reference")
 
+# Scaling with muscles, DoFs and a batch of runs over threads (bench/README.md).
+find_package(Threads REQUIRED)
+add_executable(allmin_scaling_bench scaling_bench.cpp)
+target_link_libraries(allmin_scaling_bench PRIVATE allmin_lib benchmark::benchmark_main
+  Threads::Threads allmin_warnings)
+target_include_directories(allmin_scaling_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+target_compile_definitions(allmin_scaling_bench PRIVATE
+  ALLMIN_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
+  ALLMIN_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
+
 if(ALLMIN_TESTS)
-  # Smoke test only (the measurements are for scripts/bench, not CI): the tool starts.
+  # Smoke tests only (the measurements are for scripts/bench, not CI): the tools start.
   add_test(NAME bench_accuracy_cost_help COMMAND allmin_accuracy_cost --help)
+  add_test(NAME bench_scaling_starts COMMAND allmin_scaling_bench
+           --benchmark_filter=BM_RhsDofs/5/1 --benchmark_min_time=0.01)
 endif()
