@@ -40,9 +40,12 @@ namespace allmin::bench {
 namespace {
 
 // The bundled model with `copies` copies of every MTU (the originals first, then copy 1 of
-// every muscle, ...), each with F_max / copies.
-Model muscles_times(int copies) {
+// every muscle, ...), each with F_max / copies; the root as in `like` (a scenario's model).
+Model muscles_times(int copies, const Model& like) {
   ModelSpec spec = parse_model_yaml(bundled_model_path());
+  spec.root_mode = like.root_mode;
+  spec.root_position = like.root_position;
+  spec.root_rotation = like.root_rotation;
   const std::vector<MuscleSpec> original = spec.muscles;
   spec.muscles.clear();
   for (int c = 0; c < copies; ++c) {
@@ -53,12 +56,6 @@ Model muscles_times(int copies) {
     }
   }
   return compile_model(spec);
-}
-
-const Model& scaled_model(int copies) {
-  static std::vector<std::unique_ptr<Model>> models(5);
-  if (!models[copies]) models[copies] = std::make_unique<Model>(muscles_times(copies));
-  return *models[copies];
 }
 
 const char* const kRunScenarios[] = {"arm-flexion", "braking"};
@@ -72,6 +69,15 @@ const LoadedScenario& scenario(int index) {
     return out;
   }();
   return loaded[index];
+}
+
+// The model of scenario `index` (its root) with `copies` copies of every MTU.
+const Model& scaled_model(int copies, int index) {
+  static std::unique_ptr<Model> models[2][5];
+  if (!models[index][copies]) {
+    models[index][copies] = std::make_unique<Model>(muscles_times(copies, scenario(index).model));
+  }
+  return *models[index][copies];
 }
 
 // The scenario for the model with `copies` copies: stimulation and controllers copied to
@@ -138,7 +144,7 @@ void time_rhs(benchmark::State& state, const Model& model) {
 
 // The full right-hand side with k copies of every MTU (Arg: k).
 void BM_RhsMuscles(benchmark::State& state) {
-  time_rhs(state, scaled_model(static_cast<int>(state.range(0))));
+  time_rhs(state, scaled_model(static_cast<int>(state.range(0)), 0));
 }
 BENCHMARK(BM_RhsMuscles)->Arg(1)->Arg(2)->Arg(4);
 
@@ -168,7 +174,7 @@ void time_runs(benchmark::State& state, const Model& model, const Scenario& s) {
 // motion (to within the integrator's tolerance).
 void BM_RunMuscles(benchmark::State& state) {
   const int copies = static_cast<int>(state.range(0));
-  const Model& model = scaled_model(copies);
+  const Model& model = scaled_model(copies, static_cast<int>(state.range(1)));
   const LoadedScenario& loaded = scenario(static_cast<int>(state.range(1)));
   state.SetLabel(kRunScenarios[state.range(1)]);
   const Scenario s = scaled_scenario(loaded.scenario, loaded.model.nmuscle(), copies);
