@@ -1,6 +1,6 @@
 // The accuracy-cost curve of the integrators (issue 8, part 3): for each scenario, the maximum
 // joint-angle error of runs at a range of integrators and tolerances against a tight-tolerance
-// reference run, versus their wall time. Writes accuracy_cost.csv and accuracy_cost.md (and
+// reference run, versus their wall and CPU time. Writes accuracy_cost.csv and accuracy_cost.md (and
 // with --plot accuracy_cost.png through Debian's matplotlib) into --out. See bench/README.md.
 //
 // The reference is CVODE BDF at rtol = atol = 1e-10 (--reference), except for braking and
@@ -17,6 +17,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -35,6 +36,14 @@ namespace allmin {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// This process's CPU time [s]: with one thread running, the time the run would take on an idle
+// core (the machine is shared; wall time includes waiting for the CPU).
+double cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
 
 double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
@@ -181,8 +190,8 @@ struct Result {
   double max_error = NAN;
   std::string worst_joint;
   double worst_time = 0;
-  std::vector<double> walls;
-  double wall = 0;  // median
+  std::vector<double> walls, cpus;
+  double wall = 0, cpu = 0;  // medians
   long steps = 0, rhs = 0;
   double simulated = 0;
   bool pareto = false;
@@ -226,7 +235,10 @@ std::vector<Candidate> candidates(const Scenario& s, const IntegratorSettings& r
     c.settings.kind = kind;
     c.settings.max_order = order;
     c.settings.rtol = rtol;
-    c.settings.atol = rtol * atol_ratio;
+    // Rounded to 6 digits: atol as the scenario files write it (1e-5 * 0.01 is not the double
+    // nearest 1e-7, and a 1-ulp change in atol changes braking's step sequence, 3098 against
+    // 3301 steps).
+    c.settings.atol = std::stod(format("%.6g", rtol * atol_ratio));
     c.settings.max_steps = max_steps;
     out.push_back(c);
   };
@@ -266,8 +278,8 @@ void mark_pareto(std::vector<Result>& results) {
     a.pareto = a.complete && std::isfinite(a.max_error);
     for (const Result& b : results) {
       if (&a == &b || !b.complete || !std::isfinite(b.max_error)) continue;
-      if (b.wall <= a.wall && b.max_error <= a.max_error &&
-          (b.wall < a.wall || b.max_error < a.max_error)) {
+      if (b.cpu <= a.cpu && b.max_error <= a.max_error &&
+          (b.cpu < a.cpu || b.max_error < a.max_error)) {
         a.pareto = false;
         break;
       }
@@ -287,11 +299,11 @@ void write_csv(const std::string& file, const std::vector<ScenarioRun>& runs) {
   out.precision(6);
   out << "scenario,integrator,kind,max_order,rtol,atol,fixed_step,setting,is_default,complete,"
          "max_error_rad,worst_joint,worst_time_s,wall_s,wall_min_s,repetitions,steps,rhs,"
-         "real_time_factor,time_vs_default,pareto,error\n";
+         "real_time_factor,cpu_s,cpu_vs_default,pareto,error\n";
   for (const ScenarioRun& sr : runs) {
-    double default_wall = NAN;
+    double default_cpu = NAN;
     for (const Result& r : sr.results)
-      if (r.candidate.is_default) default_wall = r.wall;
+      if (r.candidate.is_default) default_cpu = r.cpu;
     for (const Result& r : sr.results) {
       const IntegratorSettings& s = r.candidate.settings;
       const bool fixed = s.kind == IntegratorKind::fixed_step;
@@ -302,8 +314,8 @@ void write_csv(const std::string& file, const std::vector<ScenarioRun>& runs) {
           << "," << r.worst_joint << "," << r.worst_time << "," << r.wall << ","
           << *std::min_element(r.walls.begin(), r.walls.end()) << "," << r.walls.size() << ","
           << r.steps << "," << r.rhs << "," << (r.wall > 0 ? r.simulated / r.wall : 0) << ","
-          << r.wall / default_wall << "," << (r.pareto ? 1 : 0) << "," << csv_field(r.error)
-          << "\n";
+          << r.cpu << "," << r.cpu / default_cpu << "," << (r.pareto ? 1 : 0) << ","
+          << csv_field(r.error) << "\n";
     }
   }
 }
@@ -318,7 +330,7 @@ std::string sci(double v) {
 const Result* cheapest_within(const std::vector<Result>& results, double bound) {
   const Result* best = nullptr;
   for (const Result& r : results) {
-    if (r.complete && r.max_error <= bound && (!best || r.wall < best->wall)) best = &r;
+    if (r.complete && r.max_error <= bound && (!best || r.cpu < best->cpu)) best = &r;
   }
   return best;
 }
@@ -326,27 +338,30 @@ const Result* cheapest_within(const std::vector<Result>& results, double bound) 
 void write_markdown(const std::string& file, const std::vector<ScenarioRun>& runs,
                     int repetitions) {
   std::ofstream out(file);
-  out << "Maximum joint-angle error over the output rows against a CVODE BDF reference run "
-         "(its tolerance per scenario below), versus the run's wall time (median of up to "
+  out << "Maximum joint-angle error over the output rows against a reference run (per "
+         "scenario below), versus the run's cost: wall time and this process's CPU time, "
+         "medians of up to "
       << repetitions
-      << " runs; `run_scenario` without files). Time ratios are against the scenario's own "
-         "setting measured in the same run (< 1: faster). ★ marks the accuracy–cost front (no "
-         "other setting is both faster and more accurate). adaptive tolerances: atol = "
-         "rtol / 100.\n\n";
+      << " runs (`run_scenario` without files; CPU time includes the run's set-up). The "
+         "machine is shared, so the wall time includes waiting for a core; the CPU time is "
+         "what the run costs on an idle core, and the ratios (× own setting), the ★ front "
+         "(no other setting is both cheaper and more accurate) and the cheapest settings use "
+         "it. Adaptive tolerances: atol = rtol / 100. Failed: more than --max-steps internal "
+         "steps between two output rows (or a solver error).\n\n";
   for (const ScenarioRun& sr : runs) {
-    double default_wall = NAN, default_error = NAN;
+    double default_cpu = NAN, default_error = NAN;
     for (const Result& r : sr.results) {
-      if (r.candidate.is_default) default_wall = r.wall, default_error = r.max_error;
+      if (r.candidate.is_default) default_cpu = r.cpu, default_error = r.max_error;
     }
     out << "#### " << sr.name << " (" << sr.loaded.scenario.duration << " s simulated)\n\n";
     out << "Reference: " << describe_reference(sr.reference_settings) << ", " << sr.reference.steps
         << " steps, " << sr.reference.rhs << " right-hand sides, "
         << format("%.0f", sr.reference.wall) << " s" << (sr.reference.cached ? " (cached)" : "")
         << ". The scenario's own setting: " << describe(sr.results.front().candidate) << ", error "
-        << sci(default_error) << " rad, " << format("%.1f", 1e3 * default_wall) << " ms.\n\n";
-    out << "| integrator | setting | max error [rad] | worst joint (t) | wall [ms] | "
-           "× own setting | real-time factor | steps | RHS |\n"
-        << "|---|---|---|---|---|---|---|---|---|\n";
+        << sci(default_error) << " rad, " << format("%.1f", 1e3 * default_cpu) << " ms CPU.\n\n";
+    out << "| integrator | setting | max error [rad] | worst joint (t) | wall [ms] | CPU [ms] | "
+           "× own setting (CPU) | real-time factor (CPU) | steps | RHS |\n"
+        << "|---|---|---|---|---|---|---|---|---|---|\n";
     for (const Result& r : sr.results) {
       const IntegratorSettings& s = r.candidate.settings;
       std::string setting;
@@ -366,21 +381,22 @@ void write_markdown(const std::string& file, const std::vector<ScenarioRun>& run
       out << "| " << name << " | " << setting << " | ";
       if (!r.complete) {
         out << "failed | " << csv_field(r.error.substr(0, 60)) << " | "
-            << format("%.1f", 1e3 * r.wall) << " | " << format("%.2f", r.wall / default_wall)
-            << " | – | " << r.steps << " | " << r.rhs << " |\n";
+            << format("%.1f", 1e3 * r.wall) << " | " << format("%.1f", 1e3 * r.cpu) << " | "
+            << format("%.2f", r.cpu / default_cpu) << " | – | " << r.steps << " | " << r.rhs
+            << " |\n";
         continue;
       }
       out << sci(r.max_error) << (r.pareto ? " ★" : "") << " | " << r.worst_joint << " ("
           << format("%.3g", r.worst_time) << " s) | " << format("%.1f", 1e3 * r.wall) << " | "
-          << format("%.2f", r.wall / default_wall) << " | " << format("%.1f", r.simulated / r.wall)
-          << "× | " << r.steps << " | " << r.rhs << " |\n";
+          << format("%.1f", 1e3 * r.cpu) << " | " << format("%.2f", r.cpu / default_cpu) << " | "
+          << format("%.1f", r.simulated / r.cpu) << "× | " << r.steps << " | " << r.rhs << " |\n";
     }
     out << "\n";
     for (double bound : {1e-3, 1e-4}) {
       if (const Result* best = cheapest_within(sr.results, bound)) {
         out << "Cheapest within " << sci(bound) << " rad: " << describe(best->candidate) << " ("
-            << sci(best->max_error) << " rad, " << format("%.1f", 1e3 * best->wall) << " ms, "
-            << format("%.2f", best->wall / default_wall) << "× the own setting's time).\n";
+            << sci(best->max_error) << " rad, " << format("%.1f", 1e3 * best->cpu) << " ms CPU, "
+            << format("%.2f", best->cpu / default_cpu) << "× the own setting's).\n";
       } else {
         out << "No setting within " << sci(bound) << " rad.\n";
       }
@@ -583,7 +599,9 @@ int run(int argc, char** argv) {
       r.candidate = list[i];
       for (int rep = 0; rep < repetitions; ++rep) {
         RunSummary summary;
+        const double cpu0 = cpu_seconds();
         const Angles angles = run_angles(sr.loaded, r.candidate.settings, summary);
+        r.cpus.push_back(cpu_seconds() - cpu0);
         r.walls.push_back(summary.wall_time);
         if (rep == 0) {
           r.complete = summary.complete;
@@ -596,11 +614,13 @@ int run(int argc, char** argv) {
         if (!r.complete || summary.wall_time > repeat_below) break;
       }
       r.wall = median(r.walls);
-      std::printf(
-          "[%s %zu/%zu] %-44s %s rad  %8.1f ms (%zu run%s)%s\n", sr.name.c_str(), i + 1,
-          list.size(), (describe(r.candidate) + (r.candidate.is_default ? " (own)" : "")).c_str(),
-          r.complete ? sci(r.max_error).c_str() : "failed", 1e3 * r.wall, r.walls.size(),
-          r.walls.size() == 1 ? "" : "s", r.complete ? "" : ("  " + r.error.substr(0, 80)).c_str());
+      r.cpu = median(r.cpus);
+      std::printf("[%s %zu/%zu] %-44s %s rad  %8.1f ms wall %8.1f ms CPU (%zu run%s)%s\n",
+                  sr.name.c_str(), i + 1, list.size(),
+                  (describe(r.candidate) + (r.candidate.is_default ? " (own)" : "")).c_str(),
+                  r.complete ? sci(r.max_error).c_str() : "failed", 1e3 * r.wall, 1e3 * r.cpu,
+                  r.walls.size(), r.walls.size() == 1 ? "" : "s",
+                  r.complete ? "" : ("  " + r.error.substr(0, 80)).c_str());
       sr.results.push_back(std::move(r));
     }
     mark_pareto(sr.results);

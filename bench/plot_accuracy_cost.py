@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""The accuracy-cost curve as a figure: max joint-angle error vs wall time, one panel per
+"""The accuracy-cost curve as a figure: max joint-angle error vs CPU time per run, one panel per
 scenario, one line per integrator. Usage: plot_accuracy_cost.py accuracy_cost.csv out.png
 
 Written for Debian's /usr/bin/python3 with python3-matplotlib (see README.md)."""
@@ -36,7 +36,7 @@ def main(csv_file, png_file):
         mine = [r for r in rows if r["scenario"] == scenario and r["complete"] == "1"]
         for integrator, (label, style) in STYLE.items():
             pts = [
-                (number(r["wall_s"]), number(r["max_error_rad"]), r)
+                (number(r["cpu_s"]), number(r["max_error_rad"]), r)
                 for r in mine
                 if r["integrator"] == integrator and math.isfinite(number(r["max_error_rad"]))
             ]
@@ -50,14 +50,14 @@ def main(csv_file, png_file):
                             xytext=(3, 3), textcoords="offset points")
         for r in mine:
             if r["is_default"] == "1":
-                ax.plot([1e3 * number(r["wall_s"])], [number(r["max_error_rad"])], "k*", ms=14,
+                ax.plot([1e3 * number(r["cpu_s"])], [number(r["max_error_rad"])], "k*", ms=14,
                         label="scenario's own setting", zorder=5)
         ax.axhline(1e-3, color="grey", ls="--", lw=0.8)
         ax.text(1, 1e-3, "1e-3 rad ", fontsize=7, va="bottom", ha="right",
                 transform=ax.get_yaxis_transform())
         ax.set_xscale("log")
         ax.set_yscale("log")
-        ax.set_xlabel("wall time per run [ms]")
+        ax.set_xlabel("CPU time per run [ms] (the wall time on an idle core)")
         ax.set_ylabel("max joint-angle error vs reference [rad]")
         ax.set_title(scenario)
         ax.grid(True, which="both", lw=0.3)

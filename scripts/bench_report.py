@@ -94,6 +94,10 @@ class Results:
         r = self.get(name)
         return r["real_time"] * US[r["time_unit"]] if r else None
 
+    def cpu_us(self, name):
+        r = self.get(name)
+        return r["cpu_time"] * US[r["time_unit"]] if r else None
+
     def family(self, prefix):
         return [n for n in self.order if n == prefix or n.startswith(prefix + "/")]
 
@@ -203,13 +207,14 @@ def read(file):
 
 
 def summary_section(res, scenario_rtf):
-    rows = ["| figure | measured | target (issue 8) | measured / target |", "|---|---|---|---|"]
+    rows = ["| figure | measured: wall (CPU) | target (issue 8) | measured / target (CPU) |",
+            "|---|---|---|---|"]
     names = {"BM_ForwardDynamics": "forward dynamics", "BM_MuscleForces": "all 36 MTUs",
              "BM_FullRhs": "full right-hand side"}
     for name, target in TARGETS.items():
-        v = res.us(name)
-        rows.append(f"| {names[name]} (`{name}`) | {fmt_us(v)} | ≤ {target:g} µs | "
-                    f"{ratio(v, target)} |")
+        v, c = res.us(name), res.cpu_us(name)
+        rows.append(f"| {names[name]} (`{name}`) | {fmt_us(v)} ({fmt_us(c)}) | ≤ {target:g} µs | "
+                    f"{ratio(v, target)} ({ratio(c, target)}) |")
     rtf = scenario_rtf.get(("braking", 0))
     rows.append(f"| `braking`, real-time factor (`BM_Scenario/1/0`) | "
                 f"{g(rtf)}× | ≥ {BRAKING_TARGET:g}× | {ratio(rtf, BRAKING_TARGET, 2)} |")
@@ -217,34 +222,38 @@ def summary_section(res, scenario_rtf):
 
 
 def stages_section(res):
-    rows = ["| stage | benchmark | time per call | CV of repetitions |", "|---|---|---|---|"]
+    rows = ["| stage | benchmark | wall time per call | CV of repetitions | CPU time per call |",
+            "|---|---|---|---|---|"]
     for name, what in STAGES:
         r = res.get(name)
         if r:
-            rows.append(f"| {what} | `{name}` | {fmt_us(res.us(name))} | {cv_text(r)} |")
+            rows.append(f"| {what} | `{name}` | {fmt_us(res.us(name))} | {cv_text(r)} | "
+                        f"{fmt_us(res.cpu_us(name))} |")
     stage = res.family("BM_BrakingStage")
     if stage:
         whole = res.us(stage[-1])
         rows += ["", "One right-hand side of `braking-passive` (10 contact pairs, prescribed root) "
                  "stage by stage, on 80 states of that run (`BM_BrakingStage`); each stage "
                  "timed alone, so they sum to more than the whole:", "",
-                 "| stage | time per call | share of the whole |", "|---|---|---|"]
+                 "| stage | wall time per call | share of the whole | CPU time per call |",
+                 "|---|---|---|---|"]
         for n in stage:
             r = res.get(n)
             rows.append(f"| {r.get('label', n)} | {fmt_us(res.us(n))} | "
-                        f"{ratio(res.us(n), whole, 2)} |")
+                        f"{ratio(res.us(n), whole, 2)} | {fmt_us(res.cpu_us(n))} |")
     return "\n".join(rows)
 
 
 def peers_section(res):
-    rows = ["| call | allmin | Simbody 3.7 | allmin / Simbody |", "|---|---|---|---|"]
+    rows = ["| call | allmin | Simbody 3.7 | allmin / Simbody (wall) | allmin / Simbody (CPU) |",
+            "|---|---|---|---|---|"]
     any_peer = False
     for ours, peer, what in PEERS:
         a, b = res.us(ours), res.us(peer)
         if b is not None:
             any_peer = True
         rows.append(f"| {what} (`{ours}`, `{peer}`) | {fmt_us(a)} | {fmt_us(b)} | "
-                    f"{ratio(a, b)} |")
+                    f"{ratio(a, b)} | {ratio(res.cpu_us(ours), res.cpu_us(peer))} |")
     if not any_peer:
         rows.append("\nSimbody was not found at configure time: no peer figures.")
     return "\n".join(rows)
@@ -302,9 +311,10 @@ def scenario_section(res, args):
             for row in csv.DictReader(f):
                 process.setdefault(row["scenario"], []).append(
                     (int(row["run"]), 1e-9 * float(row["process_wall_ns"])))
-    rows = ["| scenario | simulated | CVODE (own settings): real-time factor | steps | RHS | "
-            "ARKODE ERK, same tolerances | ERK time / CVODE time | `allmin simulate` process "
-            "wall (median) | its real-time factor in process / whole process |",
+    rows = ["| scenario | simulated | CVODE (own settings): real-time factor (by CPU time) | "
+            "steps | RHS | ARKODE ERK, same tolerances | ERK time / CVODE time | "
+            "`allmin simulate` process wall (median) | its real-time factor in process / whole "
+            "process |",
             "|---|---|---|---|---|---|---|---|---|"]
     for s in SCENARIOS:
         c, e = detail.get((s, 0)), detail.get((s, 1))
@@ -321,13 +331,19 @@ def scenario_section(res, args):
         whole = simulated / pw if simulated and pw else None
         ct = 1 / c["real_time_factor"] if c and c.get("real_time_factor") else None
         et = 1 / e["real_time_factor"] if e and e.get("real_time_factor") else None
+        by_cpu = simulated / (1e-6 * res.cpu_us(n_of(res, s, 0))) if simulated and c else None
         rows.append(
-            f"| {s} | {g(simulated)} s | {g(c.get('real_time_factor') if c else None)}× | "
+            f"| {s} | {g(simulated)} s | {g(c.get('real_time_factor') if c else None)}× "
+            f"({g(by_cpu)}×) | "
             f"{g(c.get('steps') if c else None, 6)} | {g(c.get('rhs') if c else None, 6)} | "
             f"{g(e.get('real_time_factor') if e else None)}× ({g(e.get('steps') if e else None, 6)}"
             f" steps) | {ratio(et, ct)} | {g(1e3 * pw if pw else None)} ms | "
             f"{g(inproc)}× / {g(whole)}× |")
     return "\n".join(rows), rtf
+
+
+def n_of(res, scenario, integrator):
+    return f"BM_Scenario/{SCENARIOS.index(scenario)}/{integrator}"
 
 
 def json_file(file):
@@ -457,17 +473,23 @@ def scaling_section(res):
             table[tuple(a)] = res.get(n)
         single = table.get((1, 1), {}).get("sim_s_per_wall_s")
         out += ["", "**Batch.** N independent `arm-flexion` runs (0.5 s each) over T threads "
-                "(`BM_Batch/N/T`); throughput in simulated seconds per wall second, and the "
-                "process CPU time per wall time (how many cores were busy):", "",
+                "(`BM_Batch/N/T`): throughput in simulated seconds per wall second, and the "
+                "process CPU time (all threads) per simulated second. On a loaded shared machine "
+                "the wall-time throughput depends on what else runs; the CPU time per simulated "
+                "second shows whether the threads slow each other down (equal at T = 1 and "
+                "T = 2: no slow-down, so on two idle cores the batch would run ~2× as fast).", "",
                 "| N | T = 1: throughput | T = 2: throughput | T = 2 / T = 1 | T = 2 / (N = 1, "
-                "T = 1) | CPU / wall at T = 2 |", "|---|---|---|---|---|---|"]
+                "T = 1) | CPU s per simulated s, T = 1 | T = 2 | CPU / wall at T = 2 |",
+                "|---|---|---|---|---|---|---|---|"]
         for nrun in sorted({k[0] for k in table}):
             one, two = table.get((nrun, 1)), table.get((nrun, 2))
             a = one.get("sim_s_per_wall_s") if one else None
             b = two.get("sim_s_per_wall_s") if two else None
             busy = two["cpu_time"] / two["real_time"] if two else None
+            cpu = [1e-6 * res.cpu_us(n) / (0.5 * nrun) if r else None
+                   for r, n in ((one, f"BM_Batch/{nrun}/1"), (two, f"BM_Batch/{nrun}/2"))]
             out.append(f"| {nrun} | {g(a)} | {g(b)} | {ratio(b, a)} | {ratio(b, single)} | "
-                       f"{g(busy, 2)} |")
+                       f"{g(cpu[0])} | {g(cpu[1])} | {g(busy, 2)} |")
     return "\n".join(out)
 
 
