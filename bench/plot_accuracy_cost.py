@@ -52,6 +52,12 @@ def main(csv_file, png_file):
             if r["is_default"] == "1":
                 ax.plot([1e3 * number(r["cpu_s"])], [number(r["max_error_rad"])], "k*", ms=14,
                         label="scenario's own setting", zorder=5)
+        for r in mine:
+            if r["integrator"] == "reference-check" and math.isfinite(number(r["max_error_rad"])):
+                ax.axhline(number(r["max_error_rad"]), color="tab:purple", ls=":", lw=0.8)
+                ax.text(0, number(r["max_error_rad"]), " reference's own error (estimate)",
+                        fontsize=7, va="bottom", color="tab:purple",
+                        transform=ax.get_yaxis_transform())
         ax.axhline(1e-3, color="grey", ls="--", lw=0.8)
         ax.text(1, 1e-3, "1e-3 rad ", fontsize=7, va="bottom", ha="right",
                 transform=ax.get_yaxis_transform())
@@ -61,7 +67,7 @@ def main(csv_file, png_file):
         ax.set_ylabel("max joint-angle error vs reference [rad]")
         ax.set_title(scenario)
         ax.grid(True, which="both", lw=0.3)
-        ax.legend(fontsize=8)
+        ax.legend(fontsize=8, loc="upper right")
     fig.tight_layout()
     fig.savefig(png_file, dpi=110)
 

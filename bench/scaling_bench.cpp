@@ -203,7 +203,8 @@ BENCHMARK(BM_RunMuscles)
 // A random model of `dofs` revolute joints on a fixed root (bodies: dofs + 1): an unbranched
 // chain (`chain`; the tree depth is the DoF count, the worst case of the tree-sparse mass
 // matrix factorization) or a tree with each body's parent drawn at random from the bodies
-// before it (depth ~ log n, nearer the bundled model, whose deepest DoF has 7 ancestors).
+// before it (depth ~ log n, nearer the bundled model, whose hands are four joints below the
+// pelvis).
 const Model& random_model(int dofs, bool chain) {
   static std::vector<std::pair<int, std::unique_ptr<Model>>> models;
   const int key = 2 * dofs + (chain ? 1 : 0);

@@ -406,8 +406,11 @@ def scaling_section(res):
     out = []
     fam = res.family("BM_RhsMuscles")
     if fam:
-        base = res.us(fam[0])
-        out += ["**Muscles.** The bundled model with every MTU duplicated k times, each copy with "
+        base = res.cpu_us(fam[0])
+        out += ["Times in this section are CPU times (medians; the machine is shared, so wall "
+                "times include waiting for a core); ratios are against the smallest model of "
+                "the same kind in this run.", "",
+                "**Muscles.** The bundled model with every MTU duplicated k times, each copy with "
                 "F_max / k, so the summed forces and the motion are those of the bundled model "
                 "(`BM_RhsMuscles/k`, `BM_RunMuscles/k/scenario`):", "",
                 "| MTUs | states | full RHS | × the 36-MTU RHS | per MTU added |",
@@ -415,25 +418,26 @@ def scaling_section(res):
         for n in fam:
             r = res.get(n)
             m = r.get("muscles")
-            t = res.us(n)
+            t = res.cpu_us(n)
             per = (t - base) / (m - 36) if m and m > 36 and t and base else None
             out.append(f"| {g(m)} | {g(r.get('states'))} | {fmt_us(t)} | {ratio(t, base)} | "
                        f"{fmt_us(per) if per else '–'} |")
         runs = res.family("BM_RunMuscles")
         if runs:
-            out += ["", "| scenario | MTUs | real-time factor | wall time × the 36-MTU run | "
+            out += ["", "| scenario | MTUs | real-time factor (wall) | CPU time per run | × the 36-MTU run | "
                     "steps | RHS | max joint-angle difference from the 36-MTU run |",
-                    "|---|---|---|---|---|---|---|"]
+                    "|---|---|---|---|---|---|---|---|"]
             base = {}
             for n in runs:
                 a = args_of(n)
                 if a and a[0] == 1:
-                    base[a[1]] = res.us(n)
+                    base[a[1]] = res.cpu_us(n)
             for n in runs:
                 a = args_of(n)
                 r = res.get(n)
                 out.append(f"| {r.get('label', '')} | {g(r.get('muscles'))} | "
-                           f"{g(r.get('real_time_factor'))}× | {ratio(res.us(n), base.get(a[1]))} | "
+                           f"{g(r.get('real_time_factor'))}× | {fmt_us(res.cpu_us(n))} | "
+                           f"{ratio(res.cpu_us(n), base.get(a[1]))} | "
                            f"{g(r.get('steps'), 6)} | {g(r.get('rhs'), 6)} | "
                            f"{g(r.get('max_angle_difference'), 2)} rad |")
     fam = res.family("BM_RhsDofs")
@@ -443,8 +447,8 @@ def scaling_section(res):
                 "factorization) and random trees (depth ~ log n). `BM_RhsDofs/n/chain`: full RHS; "
                 "`BM_RunDofs/n/chain`: 0.2 s of passive swing under gravity from rest, CVODE BDF "
                 "with the default settings. Ratios against the 5-DoF model of the same kind.", "",
-                "| DoFs | kind | full RHS | × 5 DoFs | per DoF | 0.2 s run: real-time factor | "
-                "steps | RHS | Jacobians | µs per step | µs per step × 5 DoFs |",
+                "| DoFs | kind | full RHS | × 5 DoFs | per DoF | 0.2 s run: CPU time | × 5 DoFs | "
+                "steps | RHS | Jacobians | wall µs per step |",
                 "|---|---|---|---|---|---|---|---|---|---|---|"]
         runs = {tuple(args_of(n)): res.get(n) for n in res.family("BM_RunDofs")}
         for kind in (1, 0):
@@ -455,16 +459,18 @@ def scaling_section(res):
                     continue
                 r = res.get(n)
                 d = int(r.get("dofs", 0))
-                t = res.us(n)
+                t = res.cpu_us(n)
                 base = base or t
                 run = runs.get(tuple(a)) or {}
                 step = run.get("us_per_step")
-                step0 = step0 or step
+                rn = f"BM_RunDofs/{a[0]}/{a[1]}"
+                run_cpu = res.cpu_us(rn) if run else None
+                step0 = step0 or run_cpu
                 out.append(f"| {d} | {'chain' if kind else 'tree'} | {fmt_us(t)} | "
                            f"{ratio(t, base)} | {fmt_us(t / d if d else None)} | "
-                           f"{g(run.get('real_time_factor'))}× | {g(run.get('steps'), 6)} | "
-                           f"{g(run.get('rhs'), 6)} | {g(run.get('jacobians'), 6)} | {g(step)} | "
-                           f"{ratio(step, step0)} |")
+                           f"{fmt_us(run_cpu)} | {ratio(run_cpu, step0)} | "
+                           f"{g(run.get('steps'), 6)} | {g(run.get('rhs'), 6)} | "
+                           f"{g(run.get('jacobians'), 6)} | {g(step)} |")
     fam = res.family("BM_Batch")
     if fam:
         table = {}
@@ -537,6 +543,9 @@ def main():
         sys.exit(f"bench_report.py: no benchmark results in {args.perf}")
     scen, rtf = scenario_section(res, args)
     now = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
+    started = res.context.get("date", "")  # when allmin_bench started
+    if started:
+        now = f"{started.replace('T', ' ')[:16]} UTC (start)"
     commit = shell("git", "rev-parse", "--short", "HEAD") or "?"
     dirty = " (with uncommitted changes)" if shell("git", "status", "--porcelain",
                                                     "--untracked-files=no") else ""
@@ -553,8 +562,9 @@ def main():
         f"medians of {reps} repetition(s) of Google Benchmark (each cycling through 64 fixed "
         "random states where it times a call), measured in one run on a shared machine: "
         "compare figures within this page, where ratios are given against a baseline of the "
-        "same run. Regenerate with `scripts/bench` (about 15–25 min; `--quick` for a rough "
-        "pass); the generated sections are overwritten, text between `<!-- keep: NAME -->` "
+        "same run. Regenerate with `scripts/bench` (about 7 min here with the accuracy "
+        "references cached, 1 min more to compute them; `--quick` for a rough pass); the "
+        "generated sections are overwritten, text between `<!-- keep: NAME -->` "
         "markers is kept.",
         "",
         "## Targets",
