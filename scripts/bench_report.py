@@ -547,8 +547,10 @@ def main():
     if started:
         now = f"{started.replace('T', ' ')[:16]} UTC (start)"
     commit = shell("git", "rev-parse", "--short", "HEAD") or "?"
-    dirty = " (with uncommitted changes)" if shell("git", "status", "--porcelain",
-                                                    "--untracked-files=no") else ""
+    # This page and its figure are rewritten by the run itself: not counted as changes.
+    dirty = " (with uncommitted changes)" if shell(
+        "git", "status", "--porcelain", "--untracked-files=no", "--", ".",
+        ":!docs/performance.md", ":!docs/figures") else ""
     elapsed = f" in {args.elapsed / 60:.1f} min" if args.elapsed is not None else ""
     reps = next((r.get("repetitions") for r in res.runs.values() if r.get("repetitions")), 1)
     listed = [n for n, _ in STAGES] + [b for _, b, _ in PEERS] + [
