@@ -436,7 +436,7 @@ int run(int argc, char** argv) {
   std::string step_list = "2e-4,1e-4,5e-5,2e-5,1e-5";
   bool regenerate = false, plot = false, quick = false, reference_only = false;
   // CVODE at rtol <= 1e-9 crawls through braking's contact and friction switches near
-  // t = 0.125 s (steps of 1e-8 s; not done after 10 minutes): fixed-step RK4 there.
+  // t = 0.125 s (1e-8 s steps; at 1e-10 still at 0.1243 s after 5 minutes): fixed-step RK4 there.
   std::vector<std::string> reference_overrides{"braking=rk4:1e-6", "braking-passive=rk4:1e-6"};
   app.add_option("-s,--scenario", scenario_args,
                  "scenario names (scenarios/<name>.yaml) or files; default braking, arm-flexion");
