@@ -259,27 +259,25 @@ def peers_section(res):
     return "\n".join(rows)
 
 
-def mujoco_section(res, kept):
+def mujoco_section(res, kept, bench_json):
+    """MuJoCo 2.2 on the MJCF export against ours at matched accuracy: the tables of
+    bench/peer_ratios.py on this run's benchmarks (bench/README.md, "Peers")."""
     body = kept.get("mujoco")
-    mine = [n for n in res.order if "mujoco" in n.lower()]
     text = []
-    if mine:
-        text += ["Benchmarks named MuJoCo in this run (tabulated automatically):", "",
-                 "| benchmark | label | time | counters |", "|---|---|---|---|"]
-        for n in mine:
-            r = res.get(n)
-            text.append(f"| `{n}` | {r.get('label', '')} | {fmt_us(res.us(n))} | "
-                        f"{counters_of(r)} |")
-        text.append("")
+    if any("mujoco" in n.lower() for n in res.order):
+        here = os.path.dirname(os.path.abspath(__file__))
+        tables = shell(sys.executable, os.path.join(here, "..", "bench", "peer_ratios.py"),
+                       bench_json)
+        text += [tables or "bench/peer_ratios.py printed nothing for this run.", ""]
+    else:
+        text += ["MuJoCo was not found at configure time: no MuJoCo figures.", ""]
     text += ["<!-- keep: mujoco -->",
              body if body is not None else
-             "**Placeholder (issue 8, part 2; another engineer adds it):** MuJoCo 2.2 "
-             "(`libmujoco-dev`) on the exported MJCF of the same skeleton and paths: time per "
-             "step and per simulated second at its default 2 ms and 1 ms steps with Euler and "
-             "RK4, against allmin at matched accuracy, as ratios (allmin / MuJoCo) measured in "
-             "the same run. Benchmarks whose names contain `MuJoCo` are listed above "
-             "automatically; text written here (between the keep markers) survives "
-             "regeneration.\n",
+             "Method (bench/README.md, \"Peers\"): the passive skeleton (pelvis fixed, gravity "
+             "only, no muscles, limits or contact: the dynamics the oracle tests show both "
+             "engines share) for 1 s from one random state; error = max |q - q_ref| over 100 "
+             "samples and 20 DoFs against our ERK at 1e-12; ours at the cheapest setting at "
+             "least as accurate as the peer. Ratio = ours / peer, < 1: we are faster.\n",
              "<!-- /keep: mujoco -->"]
     return "\n".join(text)
 
@@ -592,7 +590,7 @@ def main():
         "",
         "### MuJoCo",
         "",
-        mujoco_section(res, kept),
+        mujoco_section(res, kept, os.path.join(args.perf, "bench.json")),
         "",
         "## Example scenarios end to end",
         "",
