@@ -14,6 +14,8 @@
 #include "muscles/muscle_forces.hpp"
 #include "muscles/muscle_path.hpp"
 #include "scenario/run.hpp"
+#include "simulation/block_schur_solver.hpp"
+#include "simulation/jacobian.hpp"
 #include "simulation/simulation.hpp"
 
 namespace allmin::bench {
@@ -50,6 +52,11 @@ void time_runs(benchmark::State& state, const Model& model, const Scenario& s) {
   state.counters["real_time_factor"] = wall > 0 ? simulated / wall : 0;
   state.counters["steps"] = static_cast<double>(summary.steps);
   state.counters["rhs"] = static_cast<double>(summary.rhs_evaluations);
+  // One integrator step on average: the run's wall time over its accepted steps.
+  state.counters["us_per_step"] = summary.steps > 0
+                                      ? 1e6 * wall / static_cast<double>(state.iterations()) /
+                                            static_cast<double>(summary.steps)
+                                      : 0;
 }
 
 // One whole run per iteration (as `allmin simulate` does it, without writing files). Counters:
@@ -197,6 +204,73 @@ void BM_BrakingStage(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_BrakingStage)->DenseRange(kKinematics, kWhole);
+
+// The implicit integrator's Newton algebra per call, on the braking-passive states: the
+// structured Jacobian (its right-hand sides included), the block-Schur factorization of the
+// Newton matrix I - gamma J (gamma = 1 ms, a typical BDF step), and one solve with it.
+enum NewtonPart { kJacobian, kFactorize, kSolve };
+
+void BM_BrakingNewtonAlgebra(benchmark::State& state) {
+  const BrakingStates& b = braking_states();
+  const Model& model = b.loaded.model;
+  const ContactModel& contacts = b.loaded.scenario.contacts;
+  const NewtonPart part = static_cast<NewtonPart>(state.range(0));
+  static const char* const kNames[] = {"structured Jacobian", "Schur factorization of I - gJ",
+                                       "Schur solve"};
+  state.SetLabel(kNames[part]);
+  ContactData contact_data(contacts);
+  RhsOptions options;
+  options.root_motion = &b.vehicle;
+  options.contacts = &contacts;
+  options.contact_data = &contact_data;
+  const StateLayout layout = state_layout(model, options);
+  const int n = layout.size;
+  Data data(model);
+  StructuredJacobian jacobian(model, options);
+  BlockSchurSolver solver(n, jacobian.local_blocks());
+  const RhsFunction rhs = [&](double t, const double* y, double* ydot) {
+    data.muscle_excitation.setConstant(0.01);
+    evaluate_rhs(model, data, options, t, y, ydot);
+  };
+  const auto open_loop = [](double, VecX& u) { u.setConstant(0.01); };
+  // Per state: J and the Newton matrix, prepared outside the timed loop for the later parts.
+  std::vector<Eigen::MatrixXd> newton(b.y.size(), Eigen::MatrixXd(n, n));
+  Eigen::MatrixXd J(n, n);
+  VecX ydot(n), rhs_vector = VecX::Ones(n), x(n);
+  for (size_t i = 0; i < b.y.size(); ++i) {
+    rhs(b.t[i], b.y[i].data(), ydot.data());
+    jacobian.evaluate(data, rhs, open_loop, b.t[i], b.y[i].data(), J.data());
+    newton[i] = Eigen::MatrixXd::Identity(n, n) - 1e-3 * J;
+  }
+  size_t i = 0;
+  long rhs_calls = 0;
+  for (auto _ : state) {
+    switch (part) {
+      case kJacobian:
+        rhs_calls += jacobian.evaluate(data, rhs, open_loop, b.t[i], b.y[i].data(), J.data());
+        benchmark::DoNotOptimize(J.data());
+        break;
+      case kFactorize:
+        benchmark::DoNotOptimize(solver.factorize(newton[i].data()));
+        break;
+      case kSolve:
+        state.PauseTiming();
+        solver.factorize(newton[i].data());
+        x = rhs_vector;
+        state.ResumeTiming();
+        solver.solve(x.data());
+        benchmark::DoNotOptimize(x.data());
+        break;
+    }
+    benchmark::ClobberMemory();
+    i = (i + 1) % b.y.size();
+  }
+  if (part == kJacobian) {
+    state.counters["rhs_per_call"] =
+        static_cast<double>(rhs_calls) / static_cast<double>(state.iterations());
+  }
+}
+BENCHMARK(BM_BrakingNewtonAlgebra)->DenseRange(kJacobian, kSolve);
 
 }  // namespace
 }  // namespace allmin::bench
