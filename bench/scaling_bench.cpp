@@ -25,6 +25,7 @@
 #include <thread>
 #include <vector>
 
+#include "bench_runs.hpp"
 #include "model/load_model.hpp"
 #include "model/parse_model.hpp"
 #include "multibody/kinematics.hpp"
@@ -102,25 +103,13 @@ Scenario scaled_scenario(const Scenario& s, int nmuscle, int copies) {
 // States for the right-hand side: random postures and speeds within the ranges, every muscle
 // at its static equilibrium for gamma = 0.2 (as BM_FullRhs).
 std::vector<VecX> rhs_states(const Model& model) {
-  const StateLayout layout(model);
   Data data(model);
   std::mt19937 rng(42);
   std::vector<VecX> out;
   for (int i = 0; i < 64; ++i) {
     VecX q, qd;
     test::random_state(model, rng, q, qd);
-    VecX y = VecX::Zero(layout.size);
-    y.head(model.nq) = q;
-    y.segment(layout.qd, model.nv) = qd;
-    kinematics_position(model, data, q);
-    muscle_paths(model, data);
-    for (int m = 0; m < model.nmuscle(); ++m) {
-      y[layout.lce + m] = equilibrium_lce_for_calcium(model.muscle_constants[m], model.activation,
-                                                      data.muscle_length[m], 0.2)
-                              .l_CE;
-      y[layout.gamma + m] = 0.2;
-    }
-    out.push_back(y);
+    out.push_back(equilibrium_state(model, data, q, qd, 0.2));
   }
   return out;
 }
@@ -148,26 +137,6 @@ void BM_RhsMuscles(benchmark::State& state) {
 }
 BENCHMARK(BM_RhsMuscles)->Arg(1)->Arg(2)->Arg(4);
 
-// Runs `s` once per iteration; counters: real-time factor, steps and right-hand sides per run.
-void time_runs(benchmark::State& state, const Model& model, const Scenario& s) {
-  RunSummary summary;
-  double simulated = 0, wall = 0;
-  for (auto _ : state) {
-    summary = run_scenario(model, s, "");
-    if (!summary.complete) {
-      state.SkipWithError(summary.error.c_str());
-      break;
-    }
-    simulated += summary.simulated_time;
-    wall += summary.wall_time;
-  }
-  state.counters["real_time_factor"] = wall > 0 ? simulated / wall : 0;
-  state.counters["steps"] = static_cast<double>(summary.steps);
-  state.counters["rhs"] = static_cast<double>(summary.rhs_evaluations);
-  state.counters["muscles"] = model.nmuscle();
-  state.counters["dofs"] = model.nv;
-}
-
 // A scenario (its own integrator) with k copies of every MTU. Args = {k, scenario (0
 // arm-flexion 0.5 s, 1 braking 0.8 s)}. Counter max_angle_difference: the largest joint-angle
 // difference [rad] from the bundled model's run, which shows that the runs simulate the same
@@ -192,6 +161,8 @@ void BM_RunMuscles(benchmark::State& state) {
     }
   }
   time_runs(state, model, s);
+  state.counters["muscles"] = model.nmuscle();
+  state.counters["dofs"] = model.nv;
   state.counters["max_angle_difference"] = difference;
 }
 BENCHMARK(BM_RunMuscles)

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_runs.hpp"
 #include "contact/contact.hpp"
 #include "joint_limits/joint_limits.hpp"
 #include "loads/prescribed_loads.hpp"
@@ -34,29 +35,6 @@ const LoadedScenario& scenario(int index) {
     return out;
   }();
   return loaded[index];
-}
-
-// Runs `s` once per iteration; counters: real-time factor, steps and right-hand sides per run.
-void time_runs(benchmark::State& state, const Model& model, const Scenario& s) {
-  RunSummary summary;
-  double simulated = 0, wall = 0;
-  for (auto _ : state) {
-    summary = run_scenario(model, s, "");
-    if (!summary.complete) {
-      state.SkipWithError(summary.error.c_str());
-      break;
-    }
-    simulated += summary.simulated_time;
-    wall += summary.wall_time;
-  }
-  state.counters["real_time_factor"] = wall > 0 ? simulated / wall : 0;
-  state.counters["steps"] = static_cast<double>(summary.steps);
-  state.counters["rhs"] = static_cast<double>(summary.rhs_evaluations);
-  // One integrator step on average: the run's wall time over its accepted steps.
-  state.counters["us_per_step"] = summary.steps > 0
-                                      ? 1e6 * wall / static_cast<double>(state.iterations()) /
-                                            static_cast<double>(summary.steps)
-                                      : 0;
 }
 
 // One whole run per iteration (as `allmin simulate` does it, without writing files). Counters:

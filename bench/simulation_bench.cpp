@@ -1,6 +1,7 @@
 // The whole-model right-hand side and a short integration on the bundled model.
 #include <benchmark/benchmark.h>
 
+#include "bench_runs.hpp"
 #include "bench_states.hpp"
 #include "multibody/kinematics.hpp"
 #include "muscles/equilibrium.hpp"
@@ -16,23 +17,11 @@ namespace {
 // y at the benchmark states, muscles at their static equilibrium for gamma = 0.2.
 std::vector<VecX> rhs_states() {
   const Model& model = bundled_model();
-  const StateLayout layout(model);
   Data data(model);
   std::vector<VecX> out;
-  for (size_t i = 0; i < bundled_states().q.size(); ++i) {
-    VecX y(layout.size);
-    y.head(model.nq) = bundled_states().q[i];
-    y.segment(layout.qd, model.nv) = bundled_states().qd[i];
-    kinematics_position(model, data, bundled_states().q[i]);
-    muscle_paths(model, data);
-    for (int m = 0; m < model.nmuscle(); ++m) {
-      y[layout.lce + m] = equilibrium_lce_for_calcium(model.muscle_constants[m], model.activation,
-                                                      data.muscle_length[m], 0.2)
-                              .l_CE;
-      y[layout.gamma + m] = 0.2;
-    }
-    out.push_back(y);
-  }
+  for (size_t i = 0; i < bundled_states().q.size(); ++i)
+    out.push_back(
+        equilibrium_state(model, data, bundled_states().q[i], bundled_states().qd[i], 0.2));
   return out;
 }
 
