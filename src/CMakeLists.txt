@@ -29,6 +29,7 @@ add_library(allmin_lib
   loads/prescribed_loads.cpp
   simulation/rhs.cpp
   simulation/integrator.cpp
+  simulation/serial_vector_ops.cpp
   simulation/block_schur_solver.cpp
   simulation/jacobian.cpp
   simulation/simulation.cpp
@@ -55,6 +56,9 @@ if(ALLMIN_HAVE_X86_64_V3)
     set_source_files_properties(math/vector_math.cpp PROPERTIES COMPILE_DEFINITIONS ALLMIN_USE_LIBMVEC)
   endif()
 endif()
+# The integrators' vector kernels round exactly as SUNDIALS' own (no fused multiply-add), so
+# replacing them changes no result (simulation/serial_vector_ops.hpp).
+set_source_files_properties(simulation/serial_vector_ops.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 target_compile_definitions(allmin_lib PRIVATE
   ALLMIN_SOURCE_MODEL_DIR="${ALLMIN_SOURCE_MODEL_DIR}"
   ALLMIN_INSTALL_MODEL_DIR="${ALLMIN_INSTALL_MODEL_DIR}")

@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "simulation/block_schur_solver.hpp"
+#include "simulation/serial_vector_ops.hpp"
 
 namespace allmin {
 
@@ -61,35 +62,6 @@ int schur_solve(SUNLinearSolver solver, SUNMatrix, N_Vector x, N_Vector b, realt
   static_cast<BlockSchurSolver*>(solver->content)->solve(N_VGetArrayPointer(x));
   return SUNLS_SUCCESS;
 }
-// CVODE copies the Jacobian and forms I - gamma J at every Newton-matrix setup; SUNDIALS'
-// dense versions index column by column and took ~27 % of a run of the bundled model. The
-// dense storage is contiguous (column-major, rows x columns), so both are flat loops here.
-int fast_dense_copy(SUNMatrix from, SUNMatrix to) {
-  const sunindextype n = SUNDenseMatrix_LData(from);
-  if (SUNDenseMatrix_LData(to) != n) return SUNMAT_ILL_INPUT;
-  std::copy_n(SUNDenseMatrix_Data(from), n, SUNDenseMatrix_Data(to));
-  return SUNMAT_SUCCESS;
-}
-int fast_dense_scale_add_identity(realtype c, SUNMatrix A) {
-  const sunindextype rows = SUNDenseMatrix_Rows(A), n = SUNDenseMatrix_LData(A);
-  realtype* data = SUNDenseMatrix_Data(A);
-  for (sunindextype i = 0; i < n; ++i) data[i] *= c;
-  for (sunindextype i = 0; i < std::min(rows, SUNDenseMatrix_Columns(A)); ++i)
-    data[i * rows + i] += 1;
-  return SUNMAT_SUCCESS;
-}
-
-// The same for CVODE's saved copy of J (SUNMatClone_Dense would install SUNDIALS' ops).
-SUNMatrix fast_dense_clone(SUNMatrix A) {
-  SUNMatrix clone = SUNDenseMatrix(SUNDenseMatrix_Rows(A), SUNDenseMatrix_Columns(A), A->sunctx);
-  if (clone) {
-    clone->ops->copy = fast_dense_copy;
-    clone->ops->scaleaddi = fast_dense_scale_add_identity;
-    clone->ops->clone = fast_dense_clone;
-  }
-  return clone;
-}
-
 int schur_free(SUNLinearSolver solver) {
   solver->content = nullptr;  // owned by Integrator::Impl
   SUNLinSolFreeEmpty(solver);
@@ -199,7 +171,10 @@ struct Integrator::Impl {
               << size;
       throw IntegrationError(t, message.str());
     }
-    if (!atol) atol = N_VNew_Serial(size, context);
+    if (!atol) {
+      atol = N_VNew_Serial(size, context);
+      install_fast_serial_ops(atol);
+    }
     std::copy(settings.atol_per_state.begin(), settings.atol_per_state.end(),
               N_VGetArrayPointer(atol));
     return atol;
@@ -246,6 +221,7 @@ void Integrator::reset(double t0, const Eigen::Ref<const Eigen::VectorXd>& y0) {
   s.jacobian_rhs_evaluations = 0;
   s.rhs_failure.clear();
   s.y = N_VNew_Serial(s.size, s.context);
+  install_fast_serial_ops(s.y);  // the integrators' work vectors are clones of y
   s.dydt = N_VNew_Serial(s.size, s.context);
   Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(s.y), s.size) = y0;
   const IntegratorSettings& o = s.settings;
@@ -259,10 +235,10 @@ void Integrator::reset(double t0, const Eigen::Ref<const Eigen::VectorXd>& y0) {
     } else {
       s.check(CVodeSVtolerances(s.memory, o.rtol, s.absolute_tolerances()), "CVodeSVtolerances");
     }
+    // CVODE copies the Jacobian and forms I - gamma J at every Newton-matrix setup; SUNDIALS'
+    // dense versions index column by column (about 27 % of a run of the bundled model).
     s.matrix = SUNDenseMatrix(s.size, s.size, s.context);
-    s.matrix->ops->copy = fast_dense_copy;
-    s.matrix->ops->scaleaddi = fast_dense_scale_add_identity;
-    s.matrix->ops->clone = fast_dense_clone;  // CVODE's saved Jacobian
+    install_fast_dense_ops(s.matrix);  // and its clone, CVODE's saved Jacobian
     if (s.schur_solver()) {
       if (!s.schur) s.schur = std::make_unique<BlockSchurSolver>(s.size, s.jacobian.local_blocks);
       s.solver = SUNLinSolNewEmpty(s.context);
