@@ -9,6 +9,7 @@
 #include <fstream>
 #include <iomanip>
 #include <nlohmann/json.hpp>
+#include <span>
 #include <sstream>
 #include <stdexcept>
 
@@ -30,6 +31,25 @@ std::string pair_name(const ContactModel& c, int i) {
 // OpenSim 4 storage of the states (version=1, inDegrees=no), named as OpenSim 4 state
 // variables: /jointset/<joint>/<dof>/value and /speed for every joint DoF (a free root's
 // coordinates are left out), /forceset/<muscle>/activation and /fiber_length.
+// One row of `precision` significant digits (as printf's %.*g) between `separator`s:
+// std::to_chars formats several times faster than an ostream, which was a sixth of a braking
+// run's instructions in results.csv and, before it used this too, 6 % in states.sto.
+template <class Values>
+void write_row(std::ofstream& out, const Values& values, int precision, std::string& line,
+               char separator = ',') {
+  line.clear();
+  char buffer[32];
+  for (size_t i = 0; i < values.size(); ++i) {
+    if (i) line += separator;
+    const auto end = std::to_chars(buffer, buffer + sizeof buffer, values[i],
+                                   std::chars_format::general, precision)
+                         .ptr;
+    line.append(buffer, end);
+  }
+  line += '\n';
+  out << line;
+}
+
 void write_opensim_states(const Model& model, const fs::path& file, const std::vector<double>& rows,
                           long nrows) {
   std::ofstream sto(file);
@@ -45,27 +65,11 @@ void write_opensim_states(const Model& model, const fs::path& file, const std::v
   for (const auto& name : model.muscle_names) {
     sto << "\t/forceset/" << name << "/activation\t/forceset/" << name << "/fiber_length";
   }
-  sto << "\n" << std::setprecision(12);
-  for (size_t i = 0; i < rows.size(); ++i) {
-    sto << rows[i] << ((i + 1) % static_cast<size_t>(ncols) == 0 ? "\n" : "\t");
+  sto << "\n";
+  std::string line;
+  for (size_t start = 0; start + ncols <= rows.size(); start += ncols) {
+    write_row(sto, std::span<const double>(rows.data() + start, ncols), 12, line, '\t');
   }
-}
-
-// One CSV row of `precision` significant digits (as printf's %.*g): std::to_chars formats
-// several times faster than an ostream, which was a sixth of a braking run's instructions.
-void write_csv_row(std::ofstream& out, const std::vector<double>& values, int precision,
-                   std::string& line) {
-  line.clear();
-  char buffer[32];
-  for (size_t i = 0; i < values.size(); ++i) {
-    if (i) line += ',';
-    const auto end = std::to_chars(buffer, buffer + sizeof buffer, values[i],
-                                   std::chars_format::general, precision)
-                         .ptr;
-    line.append(buffer, end);
-  }
-  line += '\n';
-  out << line;
 }
 
 // The progress bar on a terminal: [#####.....]  45 %  0.225 / 0.500 s.
@@ -276,7 +280,7 @@ RunSummary run_scenario(const Model& model, const Scenario& scenario, const std:
     row[c++] = e.kinetic;
     row[c++] = e.potential;
     if (files) {
-      write_csv_row(csv, row, 12, line);
+      write_row(csv, row, 12, line);
     }
     if (table) table->values.insert(table->values.end(), row.begin(), row.end());
     if (scenario.write_paths) {
@@ -290,7 +294,7 @@ RunSummary run_scenario(const Model& model, const Scenario& scenario, const std:
           path_row[k++] = d.path_point_active[point] ? 1 : 0;
         }
       if (files) {
-        write_csv_row(paths_csv, path_row, 9, line);
+        write_row(paths_csv, path_row, 9, line);
       }
       if (table) {
         table->path_values.insert(table->path_values.end(), path_row.begin(), path_row.end());
