@@ -210,6 +210,10 @@ void BM_BrakingNewtonAlgebra(benchmark::State& state) {
     data.muscle_excitation.setConstant(0.01);
     evaluate_rhs(model, data, options, t, y, ydot);
   };
+  const RhsFunction same_positions_rhs = [&](double t, const double* y, double* ydot) {
+    data.muscle_excitation.setConstant(0.01);
+    evaluate_rhs_same_positions(model, data, options, t, y, ydot);
+  };
   const auto open_loop = [](double, VecX& u) { u.setConstant(0.01); };
   // Per state: J and the Newton matrix, prepared outside the timed loop for the later parts.
   std::vector<Eigen::MatrixXd> newton(b.y.size(), Eigen::MatrixXd(n, n));
@@ -225,7 +229,8 @@ void BM_BrakingNewtonAlgebra(benchmark::State& state) {
   for (auto _ : state) {
     switch (part) {
       case kJacobian:
-        rhs_calls += jacobian.evaluate(data, rhs, open_loop, b.t[i], b.y[i].data(), J.data());
+        rhs_calls += jacobian.evaluate(data, rhs, open_loop, b.t[i], b.y[i].data(), J.data(),
+                                       same_positions_rhs);  // as Simulation does
         benchmark::DoNotOptimize(J.data());
         break;
       case kFactorize:

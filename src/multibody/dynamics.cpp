@@ -183,6 +183,15 @@ const VecX& forward_dynamics_after_kinematics(const Model& model, Data& data,
   return data.qdd;
 }
 
+const VecX& forward_dynamics_same_positions(const Model& model, Data& data,
+                                            const ConstVecRef& tau) {
+  assert(tau.size() == model.nv);
+  rnea(model, data, tau, false, true, data.bias);
+  data.qdd = tau - data.bias;
+  solve_mass_matrix(model, data, data.qdd);
+  return data.qdd;
+}
+
 Energy energy(const Model& model, Data& data, const ConstVecRef& q, const ConstVecRef& qd) {
   kinematics_position(model, data, q);
   kinematics_velocity(model, data, qd);

@@ -33,6 +33,11 @@ const VecX& forward_dynamics(const Model& model, Data& data, const ConstVecRef& 
 const VecX& forward_dynamics_after_kinematics(const Model& model, Data& data,
                                               const ConstVecRef& tau);
 
+// The same when only velocities and forces changed since the last forward_dynamics* call on
+// `data` (same q, new kinematics_velocity): reuses its world inertias and mass-matrix factor,
+// which depend on q alone, and gives the same bits as forward_dynamics_after_kinematics.
+const VecX& forward_dynamics_same_positions(const Model& model, Data& data, const ConstVecRef& tau);
+
 // Factorizes data.mass_matrix into data.mass_factor (after mass_matrix), then solves
 // M x = b in place using it.
 void factorize_mass_matrix(const Model& model, Data& data);

@@ -59,7 +59,7 @@ std::vector<std::vector<int>> StructuredJacobian::local_blocks() const {
 
 int StructuredJacobian::evaluate(Data& data, const RhsFunction& rhs,
                                  const ExcitationFunction& open_loop, double t, const double* y,
-                                 double* jacobian) {
+                                 double* jacobian, const RhsFunction& same_positions_rhs) {
   const int n = layout_.size, nm = model_.nmuscle(), nv = model_.nv;
   Eigen::Map<Eigen::MatrixXd> J(jacobian, n, n);
   J.setZero();
@@ -159,16 +159,20 @@ int StructuredJacobian::evaluate(Data& data, const RhsFunction& rhs,
   }
 
   // q and qd columns: every row may depend on them (kinematics, paths, mass matrix, contact),
-  // so difference quotients of the whole right-hand side. Last: they overwrite `data`.
-  for (int col = 0; col < layout_.lce; ++col) {
+  // so difference quotients of the whole right-hand side. Last: they overwrite `data`. The qd
+  // columns first: `data` still holds the position stages of y, which they do not change.
+  const auto difference_column = [&](int col, const RhsFunction& f) {
     const double saved = y_[col];
     const double h = difference_step(col, saved);
     y_[col] = saved + h;
-    rhs(t, y_.data(), f_.data());
+    f(t, y_.data(), f_.data());
     ++rhs_calls;
     y_[col] = saved;
     J.col(col) = (f_ - f0_) / h;
-  }
+  };
+  const RhsFunction& velocity_rhs = same_positions_rhs ? same_positions_rhs : rhs;
+  for (int col = layout_.qd; col < layout_.lce; ++col) difference_column(col, velocity_rhs);
+  for (int col = layout_.q; col < layout_.qd; ++col) difference_column(col, rhs);
   return rhs_calls;
 }
 

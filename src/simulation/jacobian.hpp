@@ -1,7 +1,8 @@
 // The Jacobian J = df/dy of the whole-model right-hand side (rhs.hpp), assembled from the
 // model's structure instead of one difference quotient per state:
 //
-//   columns q, qd (nq + nv):  difference quotients of the full right-hand side;
+//   columns q, qd (nq + nv):  difference quotients of the full right-hand side (for qd, of
+//                             its stages after the position ones);
 //   columns l_CE_m, gamma_m:  each muscle's rows depend only on its own (l_CE, gamma) and on
 //                             L, dL/dt, so all muscles are perturbed at once in the muscle
 //                             stage (one stage call per column type); their effect on the
@@ -43,9 +44,12 @@ class StructuredJacobian {
   // right-hand side with its inputs (stimulation, loads) at t, evaluating evaluate_rhs on
   // `data`. With controllers in the options, `open_loop` lets the muscle columns re-run them
   // from the open-loop u (a controller may add to it); without it, u is held at the value
-  // rhs left. Leaves `data` at an arbitrary perturbed state. Returns the number of rhs calls.
+  // rhs left. `same_positions_rhs`, if given, is `rhs` through evaluate_rhs_same_positions:
+  // the qd columns then reuse the position stages of y (about half the cost of a full rhs).
+  // Leaves `data` at an arbitrary perturbed state. Returns the number of rhs calls (either
+  // kind).
   int evaluate(Data& data, const RhsFunction& rhs, const ExcitationFunction& open_loop, double t,
-               const double* y, double* jacobian);
+               const double* y, double* jacobian, const RhsFunction& same_positions_rhs = {});
 
   // The forward-difference step for state i at value y: sqrt(eps) max(|y|, typical size of
   // the state), exact in binary (typical: 1 rad, rad/s or m; l_CEopt; 0.1 for gamma).

@@ -20,15 +20,20 @@ StateLayout state_layout(const Model& model, const RhsOptions& options) {
   return StateLayout(model, options.contacts ? options.contacts->nstate() : 0);
 }
 
-void evaluate_rhs(const Model& model, Data& data, const RhsOptions& options, double t,
-                  const double* y, double* ydot) {
+namespace {
+
+// The stages in order; `positions` false skips those that depend on q alone (and t).
+void evaluate_stages(const Model& model, Data& data, const RhsOptions& options, double t,
+                     const double* y, double* ydot, bool positions) {
   const StateLayout layout = state_layout(model, options);
   const ConstMap q(y + layout.q, model.nq), qd(y + layout.qd, model.nv);
   const int nm = model.nmuscle();
 
   // Kinematics (of the moving root frame first, where prescribed).
-  if (options.root_motion) options.root_motion->apply(t, data);
-  kinematics_position(model, data, q);
+  if (positions) {
+    if (options.root_motion) options.root_motion->apply(t, data);
+    kinematics_position(model, data, q);
+  }
   kinematics_velocity(model, data, qd);
 
   // Muscle paths and moment arms, then the muscles and their activation.
@@ -37,7 +42,7 @@ void evaluate_rhs(const Model& model, Data& data, const RhsOptions& options, dou
   if (nm > 0) {
     data.muscle_lce = ConstMap(y + layout.lce, nm);
     data.muscle_gamma = ConstMap(y + layout.gamma, nm);
-    muscle_paths(model, data);
+    if (positions) muscle_paths(model, data);
     muscle_velocities(model, data, qd);
     muscle_forces(model, data);
     // Controllers need l_CE and dl_CE (muscle_forces) and set the u activation_rates reads.
@@ -66,7 +71,8 @@ void evaluate_rhs(const Model& model, Data& data, const RhsOptions& options, dou
   }
 
   // Dynamics (applied loads and gravity inside).
-  Map(ydot + layout.qd, model.nv) = forward_dynamics_after_kinematics(model, data, tau);
+  Map(ydot + layout.qd, model.nv) = positions ? forward_dynamics_after_kinematics(model, data, tau)
+                                              : forward_dynamics_same_positions(model, data, tau);
 
   // Position derivatives: joint angles' rates are their velocities; a free root moves its
   // origin by R v and its quaternion by (1/2) quat (0, w), v and w in the root frame.
@@ -84,6 +90,18 @@ void evaluate_rhs(const Model& model, Data& data, const RhsOptions& options, dou
     dq[5] = 0.5 * rate.y();
     dq[6] = 0.5 * rate.z();
   }
+}
+
+}  // namespace
+
+void evaluate_rhs(const Model& model, Data& data, const RhsOptions& options, double t,
+                  const double* y, double* ydot) {
+  evaluate_stages(model, data, options, t, y, ydot, true);
+}
+
+void evaluate_rhs_same_positions(const Model& model, Data& data, const RhsOptions& options,
+                                 double t, const double* y, double* ydot) {
+  evaluate_stages(model, data, options, t, y, ydot, false);
 }
 
 }  // namespace allmin

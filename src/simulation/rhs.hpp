@@ -46,4 +46,12 @@ StateLayout state_layout(const Model& model, const RhsOptions& options);
 void evaluate_rhs(const Model& model, Data& data, const RhsOptions& options, double t,
                   const double* y, double* ydot);
 
+// evaluate_rhs for a y whose q equals that of the last evaluate_rhs on `data` at the same t
+// (velocities, muscle and contact states may differ): the position stages (root motion,
+// kinematics_position, muscle paths and moment arms, world inertias, the mass-matrix factor)
+// are reused, the rest recomputed. Bit for bit what evaluate_rhs gives, at about half the cost
+// (the Jacobian's velocity columns).
+void evaluate_rhs_same_positions(const Model& model, Data& data, const RhsOptions& options,
+                                 double t, const double* y, double* ydot);
+
 }  // namespace allmin

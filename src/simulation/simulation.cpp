@@ -53,20 +53,23 @@ Simulation::Simulation(const Model& model, const IntegratorSettings& settings,
           u = open_loop_;  // as evaluate() starts
           if (schedule_) schedule_(tt, u);
         },
-        t, y, jacobian);
+        t, y, jacobian,
+        [this](double tt, const double* yy, double* ydot) { evaluate(tt, yy, ydot, true, true); });
   };
   integrator_.set_jacobian(std::move(support));
 }
 
-void Simulation::evaluate(double t, const double* y, double* ydot, bool with_controllers) {
+void Simulation::evaluate(double t, const double* y, double* ydot, bool with_controllers,
+                          bool same_positions) {
   data_.muscle_excitation = open_loop_;  // same size: no allocation
   if (schedule_) schedule_(t, data_.muscle_excitation);
+  const auto stages = same_positions ? evaluate_rhs_same_positions : evaluate_rhs;
   if (with_controllers) {
-    evaluate_rhs(model_, data_, options_, t, y, ydot);
+    stages(model_, data_, options_, t, y, ydot);
   } else {
     RhsOptions open_loop = options_;
     open_loop.controllers = nullptr;
-    evaluate_rhs(model_, data_, open_loop, t, y, ydot);
+    stages(model_, data_, open_loop, t, y, ydot);
   }
 }
 

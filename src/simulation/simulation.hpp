@@ -98,7 +98,9 @@ class Simulation {
 
   // The right-hand side at (t, y): the open-loop stimulation, then the stages (the
   // controllers' only if `with_controllers`; l_CE and dl_CE do not depend on them).
-  void evaluate(double t, const double* y, double* ydot, bool with_controllers = true);
+  // `same_positions`: y has the q of the last evaluation at t (evaluate_rhs_same_positions).
+  void evaluate(double t, const double* y, double* ydot, bool with_controllers = true,
+                bool same_positions = false);
 };
 
 }  // namespace allmin

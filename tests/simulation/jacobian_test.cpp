@@ -212,6 +212,80 @@ TEST(StructuredJacobian, MatchesDifferenceQuotients) {
   }
 }
 
+// The velocity columns through evaluate_rhs_same_positions must give the same bits as through
+// the whole right-hand side (it skips only stages that depend on q alone), for the arm model,
+// the seated occupant, passive braking (prescribed root), standing (free root, ground contact)
+// and with lambda controllers; and so must the right-hand side itself after a change of every
+// non-position state.
+TEST(StructuredJacobian, SamePositionColumnsAreBitIdentical) {
+  std::vector<JacobianCase> cases = jacobian_cases();
+  {
+    LoadedScenario loaded = load_scenario(std::string(ALLMIN_SCENARIO_DIR) + "/standing.yaml");
+    ASSERT_EQ(loaded.model.root_mode, RootMode::free);
+    JacobianCase c{loaded.model, loaded.scenario.contacts, {}, {}, 0.1};
+    Simulation sim(c.model, {}, {}, c.contacts);
+    std::mt19937 rng(5);
+    c.y = perturbed_state(sim, sim.rest_state(loaded.scenario.initial_q, 0.2), rng);
+    cases.push_back(std::move(c));
+  }
+  for (const bool with_controllers : {false, true}) {
+    for (JacobianCase& c : cases) {
+      SCOPED_TRACE(testing::Message() << "case with " << c.contacts.pairs.size() << " pairs, "
+                                      << (with_controllers ? "controllers" : "no controllers"));
+      RhsOptions options;
+      options.root_motion = c.vehicle.get();
+      ContactData contact_data(c.contacts);
+      if (!c.contacts.pairs.empty())
+        options.contacts = &c.contacts, options.contact_data = &contact_data;
+      ControllerSet controllers;
+      if (with_controllers) {
+        const std::vector<int> muscles = {0, c.model.nmuscle() - 1};
+        std::vector<LambdaParameters> gains(2);
+        for (size_t i = 0; i < 2; ++i) gains[i].lambda = 0.97 * c.y[c.model.nq + c.model.nv + i];
+        controllers.add(c.model, std::make_shared<LambdaController>(muscles, gains, 0.0, true));
+        options.controllers = &controllers;
+      }
+      const int n = state_layout(c.model, options).size;
+      ASSERT_EQ(n, c.y.size());
+      Data data(c.model);
+      const auto open_loop = [](double, Eigen::VectorXd& u) { u.setConstant(0.4); };
+      const RhsFunction rhs = [&](double t, const double* y, double* ydot) {
+        open_loop(t, data.muscle_excitation);
+        evaluate_rhs(c.model, data, options, t, y, ydot);
+      };
+      const RhsFunction same_positions = [&](double t, const double* y, double* ydot) {
+        open_loop(t, data.muscle_excitation);
+        evaluate_rhs_same_positions(c.model, data, options, t, y, ydot);
+      };
+      if (with_controllers) {
+        rhs(c.t, c.y.data(), VecX(n).data());
+        controllers.start(c.model, c.t, data);
+      }
+      StructuredJacobian structured(c.model, options);
+      Eigen::MatrixXd whole(n, n), reused(n, n);
+      const int calls = structured.evaluate(data, rhs, open_loop, c.t, c.y.data(), whole.data());
+      EXPECT_EQ(
+          structured.evaluate(data, rhs, open_loop, c.t, c.y.data(), reused.data(), same_positions),
+          calls);
+      for (int j = 0; j < n; ++j) {
+        for (int i = 0; i < n; ++i) {
+          ASSERT_EQ(reused(i, j), whole(i, j))
+              << state_name(c.model, i) << " / " << state_name(c.model, j);
+        }
+      }
+      // The right-hand side alone: every non-position state changed, then both variants.
+      VecX y = c.y, base(n), expected(n), actual(n);
+      for (int i = c.model.nq; i < n; ++i) y[i] += 1e-3 * (1 + std::abs(y[i]));
+      rhs(c.t, c.y.data(), base.data());  // the position stages at c.y's q
+      same_positions(c.t, y.data(), actual.data());
+      rhs(c.t, y.data(), expected.data());
+      for (int i = 0; i < n; ++i) ASSERT_EQ(actual[i], expected[i]) << state_name(c.model, i);
+      EXPECT_GT((actual - base).segment(c.model.nq, c.model.nv).cwiseAbs().minCoeff(), 0)
+          << "every acceleration must change with the velocities";
+    }
+  }
+}
+
 // The joint angles of a scenario run every output row (columns q/<dof>).
 std::vector<VecX> scenario_angles(const LoadedScenario& loaded, const IntegratorSettings& settings,
                                   RunSummary* summary = nullptr) {
