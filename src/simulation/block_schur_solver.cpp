@@ -1,8 +1,9 @@
 #include "simulation/block_schur_solver.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
-#include <string>
 
 namespace allmin {
 
@@ -13,12 +14,11 @@ namespace {
 // the elimination), full-pivoting LU beyond. False if singular or not finite.
 template <class Matrix>
 bool invert_small(const Matrix& A, Matrix& inverse) {
-  const auto n = A.rows();
-  if (n == 1) {
+  constexpr int n = Matrix::RowsAtCompileTime;
+  if constexpr (n == 1) {
     inverse(0, 0) = 1 / A(0, 0);
     return std::isfinite(inverse(0, 0));
-  }
-  if (n == 2) {
+  } else if constexpr (n == 2) {
     const double det = A(0, 0) * A(1, 1) - A(0, 1) * A(1, 0);
     if (!(det != 0) || !std::isfinite(det)) return false;
     const double inv = 1 / det;
@@ -27,8 +27,7 @@ bool invert_small(const Matrix& A, Matrix& inverse) {
     inverse(1, 0) = -A(1, 0) * inv;
     inverse(1, 1) = A(0, 0) * inv;
     return true;
-  }
-  if (n == 3) {
+  } else if constexpr (n == 3) {
     const double c00 = A(1, 1) * A(2, 2) - A(1, 2) * A(2, 1);
     const double c01 = A(1, 2) * A(2, 0) - A(1, 0) * A(2, 2);
     const double c02 = A(1, 0) * A(2, 1) - A(1, 1) * A(2, 0);
@@ -45,135 +44,375 @@ bool invert_small(const Matrix& A, Matrix& inverse) {
     inverse(1, 2) = (A(0, 2) * A(1, 0) - A(0, 0) * A(1, 2)) * inv;
     inverse(2, 2) = (A(0, 0) * A(1, 1) - A(0, 1) * A(1, 0)) * inv;
     return true;
+  } else {
+    const Eigen::FullPivLU<Matrix> lu(A);
+    if (!lu.isInvertible()) return false;
+    inverse = lu.inverse();
+    return inverse.allFinite();
   }
-  const Eigen::FullPivLU<Matrix> lu(A);
-  if (!lu.isInvertible()) return false;
-  inverse = lu.inverse();
-  return inverse.allFinite();
+}
+
+[[noreturn]] void invalid(const std::ostringstream& message) {
+  throw std::invalid_argument("BlockSchurSolver: " + message.str());
 }
 
 }  // namespace
 
-BlockSchurSolver::BlockSchurSolver(int size, const std::vector<std::vector<int>>& blocks)
-    : size_(size) {
+BlockSchurSolver::BlockSchurSolver(int size, const std::vector<std::vector<int>>& blocks,
+                                   const std::vector<std::pair<int, int>>& kinematic)
+    : size_(size), nc_(0) {
   std::vector<char> in_block(static_cast<size_t>(size), 0);
   for (const std::vector<int>& index : blocks) {
     if (index.empty() || index.size() > kMaxBlockSize) {
-      throw std::invalid_argument("BlockSchurSolver: a block has " + std::to_string(index.size()) +
-                                  " entries (1 to " + std::to_string(kMaxBlockSize) + " allowed)");
+      std::ostringstream message;
+      message << "a block has " << index.size() << " entries (1 to " << kMaxBlockSize
+              << " allowed)";
+      invalid(message);
     }
     for (const int i : index) {
       if (i < 0 || i >= size || in_block[i]) {
-        throw std::invalid_argument("BlockSchurSolver: index " + std::to_string(i) +
-                                    " is out of range or in two blocks");
+        std::ostringstream message;
+        message << "index " << i << " is out of range or in two blocks";
+        invalid(message);
       }
       in_block[i] = 1;
     }
   }
+  std::vector<int> core_position(static_cast<size_t>(size), -1);
   for (int i = 0; i < size; ++i) {
-    if (!in_block[i]) core_.push_back(i);
+    if (in_block[i]) continue;
+    core_position[i] = static_cast<int>(core_.size());
+    core_.push_back(i);
   }
-  const int nc = core_size();
+  nc_ = static_cast<int>(core_.size());
+  core_first_ = nc_ > 0 ? core_[0] : 0;
+  core_contiguous_ = nc_ == 0 || core_.back() - core_first_ == nc_ - 1;
+  const int nc = nc_;
   for (const std::vector<int>& index : blocks) {
     Block b;
-    const int nb = static_cast<int>(index.size());
-    b.index = index;
-    b.inverse.resize(nb, nb);
-    b.local.resize(nb);
-    b.columns.reserve(nc);
-    b.rows.reserve(nc);
-    b.coupling.resize(nb, nc);
-    b.core_rows.resize(nc, nb);
-    blocks_.push_back(std::move(b));
+    b.size = static_cast<int>(index.size());
+    std::copy(index.begin(), index.end(), b.index.begin());
+    b.inverse.setZero();
+    b.column_offset = static_cast<long>(blocks_.size()) * nc;
+    b.value_offset = b.column_offset * kMaxBlockSize;
+    blocks_.push_back(b);
   }
+  columns_.assign(blocks_.size() * nc, 0);
+  coupling_.assign(blocks_.size() * nc * kMaxBlockSize, 0.0);
+  core_rows_.assign(blocks_.size() * nc * kMaxBlockSize, 0.0);
   schur_.resize(nc, nc);
   lu_ = Eigen::PartialPivLU<Eigen::MatrixXd>(nc);
   core_rhs_.resize(nc);
   core_solution_.resize(nc);
+
+  std::vector<char> is_p(static_cast<size_t>(nc), 0), is_v(static_cast<size_t>(nc), 0);
+  for (const auto& [p, v] : kinematic) {
+    const bool in_core =
+        p >= 0 && p < size && v >= 0 && v < size && core_position[p] >= 0 && core_position[v] >= 0;
+    if (!in_core || p == v || is_p[core_position[p]] || is_v[core_position[v]]) {
+      std::ostringstream message;
+      message << "kinematic pair (" << p << ", " << v
+              << ") is out of range, in a block or repeats an index";
+      invalid(message);
+    }
+    is_p[core_position[p]] = 1;
+    is_v[core_position[v]] = 1;
+    p_state_.push_back(p);
+    v_state_.push_back(v);
+    p_core_.push_back(core_position[p]);
+    v_core_.push_back(core_position[v]);
+  }
+  std::vector<int> rest_position(static_cast<size_t>(nc), -1);
+  for (int c = 0; c < nc; ++c) {
+    if (is_p[c] && is_v[c]) {
+      std::ostringstream message;
+      message << "state " << core_[c] << " is both a kinematic row and a kinematic column";
+      invalid(message);
+    }
+    if (is_p[c]) continue;
+    rest_position[c] = static_cast<int>(rest_.size());
+    rest_.push_back(c);
+  }
+  for (const int v : v_core_) v_rest_.push_back(rest_position[v]);
+  const int nr = static_cast<int>(rest_.size()), np = static_cast<int>(p_state_.size());
+  g_.assign(np, 0.0);
+  if (np > 0) {
+    reduced_matrix_.resize(nr, nr);
+    schur_rp_.resize(nr, np);
+    reduced_lu_ = Eigen::PartialPivLU<Eigen::MatrixXd>(nr);
+    reduced_rhs_.resize(nr);
+    reduced_solution_.resize(nr);
+  }
 }
 
-bool BlockSchurSolver::factorize(const double* A) {
-  const auto at = [A, n = size_](int row, int col) { return A[static_cast<long>(col) * n + row]; };
-  const int nc = core_size();
+// Row p of A is e_p - g e_v for every pair, g = -A(p, v) read from A: A(p, p) == 1 and no
+// other nonzero in the p rows than the A(p, v) != 0. Counting the nonzeros of the p rows column
+// by column reads A contiguously (the p rows of a hinge model are one range).
+bool BlockSchurSolver::kinematic_rows_exact(const double* A) {
+  const long n = size_;
+  const int np = static_cast<int>(p_state_.size());
+  long expected = np;
+  for (int k = 0; k < np; ++k) {
+    const long p = p_state_[k];
+    if (A[p * n + p] != 1) return false;
+    g_[k] = -A[v_state_[k] * n + p];
+    if (!std::isfinite(g_[k])) return false;
+    expected += g_[k] != 0;
+  }
+  long nonzeros = 0;
+  const int* p = p_state_.data();
+  for (long j = 0; j < n; ++j) {
+    const double* column = A + j * n;
+    for (int k = 0; k < np; ++k) nonzeros += column[p[k]] != 0;  // NaN counts
+  }
+  return nonzeros == expected;
+}
+
+template <int NB>
+bool BlockSchurSolver::eliminate(Block& b, const double* A) {
+  using Matrix = Eigen::Matrix<double, NB, NB>;
+  using Vector = Eigen::Matrix<double, NB, 1>;
+  const long n = size_;
+  const int nc = nc_;
+  Matrix block, inverse;
+  for (int j = 0; j < NB; ++j) {
+    for (int i = 0; i < NB; ++i) block(i, j) = A[b.index[j] * n + b.index[i]];
+  }
+  if (!invert_small(block, inverse)) return false;
+  b.inverse.template topLeftCorner<NB, NB>() = inverse;
+
+  // A_bb^-1 A_bc on the core columns the block's rows reach (a muscle: the q and qd of the DoFs
+  // it spans).
+  int* columns = columns_.data() + b.column_offset;
+  double* coupling = coupling_.data() + b.value_offset;
+  double nonfinite = 0;  // sum of 0 * entry: 0 unless an entry is infinite or NaN
+  int k = 0;
   for (int c = 0; c < nc; ++c) {
-    for (int r = 0; r < nc; ++r) schur_(r, c) = at(core_[r], core_[c]);
-  }
-  for (Block& b : blocks_) {
-    const int nb = static_cast<int>(b.index.size());
-    BlockMatrix block(nb, nb);
-    for (int i = 0; i < nb; ++i) {
-      for (int j = 0; j < nb; ++j) block(i, j) = at(b.index[i], b.index[j]);
+    const double* column = A + core_index(c) * n;
+    Vector a;
+    bool nonzero = false;
+    for (int i = 0; i < NB; ++i) {
+      a[i] = column[b.index[i]];
+      nonzero |= a[i] != 0;
     }
-    if (!invert_small(block, b.inverse)) return false;
-    // Which core columns and rows the block touches (a muscle: the q and qd of the DoFs it
-    // spans; every qd row through the mass matrix).
-    b.columns.clear();
-    b.rows.clear();
-    for (int c = 0; c < nc; ++c) {
-      bool nonzero = false;
-      for (int i = 0; i < nb; ++i) nonzero |= at(b.index[i], core_[c]) != 0;
-      if (!nonzero) continue;
-      const int k = static_cast<int>(b.columns.size());
-      b.columns.push_back(c);
-      for (int i = 0; i < nb; ++i) {
-        double sum = 0;
-        for (int j = 0; j < nb; ++j) sum += b.inverse(i, j) * at(b.index[j], core_[c]);
-        b.coupling(i, k) = sum;
+    if (!nonzero) continue;
+    const Vector w = inverse * a;
+    for (int i = 0; i < NB; ++i) {
+      coupling[k * NB + i] = w[i];
+      nonfinite += 0 * w[i];
+    }
+    columns[k++] = c;
+  }
+  b.ncols = k;
+  // A zero A_cb row times an infinite coupling would put NaN into S below.
+  if (!(nonfinite == 0)) return false;
+
+  // The range of core rows reaching the block (a muscle: every qd row, through M^-1).
+  int lo = nc, hi = 0;
+  for (int j = 0; j < NB; ++j) {
+    const double* column = A + b.index[j] * n;
+    for (int r = 0; r < lo; ++r) {
+      if (column[core_index(r)] != 0) {
+        lo = r;
+        break;
       }
     }
-    for (int r = 0; r < nc; ++r) {
-      bool nonzero = false;
-      for (int j = 0; j < nb; ++j) nonzero |= at(core_[r], b.index[j]) != 0;
-      if (!nonzero) continue;
-      const int k = static_cast<int>(b.rows.size());
-      b.rows.push_back(r);
-      for (int j = 0; j < nb; ++j) b.core_rows(k, j) = at(core_[r], b.index[j]);
-    }
-    // S -= A_cb A_bb^-1 A_bc on the touched rows and columns only.
-    for (size_t kc = 0; kc < b.columns.size(); ++kc) {
-      for (size_t kr = 0; kr < b.rows.size(); ++kr) {
-        double sum = 0;
-        for (int j = 0; j < nb; ++j) sum += b.core_rows(kr, j) * b.coupling(j, kc);
-        schur_(b.rows[kr], b.columns[kc]) -= sum;
+    for (int r = nc; r > hi; --r) {
+      if (column[core_index(r - 1)] != 0) {
+        hi = r;
+        break;
       }
     }
   }
-  if (nc == 0) return true;
-  lu_.compute(schur_);
+  hi = std::max(hi, lo);
+  b.row_begin = lo;
+  b.row_end = hi;
+  const int m = hi - lo;
+  double* rows = core_rows_.data() + b.value_offset;
+  for (int j = 0; j < NB; ++j) {
+    const double* column = A + b.index[j] * n;
+    double* to = rows + j * nc;
+    if (core_contiguous_) {
+      std::copy_n(column + core_first_ + lo, m, to);
+    } else {
+      for (int r = 0; r < m; ++r) to[r] = column[core_[lo + r]];
+    }
+  }
+
+  // S -= A_cb A_bb^-1 A_bc on the reached columns and the row range.
+  double* S = schur_.data();
+  for (int kc = 0; kc < k; ++kc) {
+    double* s = S + static_cast<long>(columns[kc]) * nc + lo;
+    const double* w = coupling + kc * NB;
+    for (int r = 0; r < m; ++r) {
+      double sum = 0;
+      for (int j = 0; j < NB; ++j) sum += rows[j * nc + r] * w[j];
+      s[r] -= sum;
+    }
+  }
+  return true;
+}
+
+bool BlockSchurSolver::factor(Eigen::PartialPivLU<Eigen::MatrixXd>& lu,
+                              const Eigen::MatrixXd& matrix) {
+  lu.compute(matrix);
   // PartialPivLU does not report singularity; a zero or non-finite pivot means it failed.
-  const auto& diagonal = lu_.matrixLU().diagonal();
-  for (int i = 0; i < nc; ++i) {
+  const auto& diagonal = lu.matrixLU().diagonal();
+  for (Eigen::Index i = 0; i < diagonal.size(); ++i) {
     if (!(std::abs(diagonal[i]) > 0) || !std::isfinite(diagonal[i])) return false;
   }
   return true;
 }
 
-void BlockSchurSolver::solve(double* x) {
-  const int nc = core_size();
-  for (int r = 0; r < nc; ++r) core_rhs_[r] = x[core_[r]];
-  for (Block& b : blocks_) {
-    const int nb = static_cast<int>(b.index.size());
-    for (int i = 0; i < nb; ++i) {
-      double sum = 0;
-      for (int j = 0; j < nb; ++j) sum += b.inverse(i, j) * x[b.index[j]];
-      b.local[i] = sum;
-    }
-    for (size_t kr = 0; kr < b.rows.size(); ++kr) {
-      double sum = 0;
-      for (int j = 0; j < nb; ++j) sum += b.core_rows(kr, j) * b.local[j];
-      core_rhs_[b.rows[kr]] -= sum;
+bool BlockSchurSolver::factorize(const double* A) {
+  const long n = size_;
+  const int nc = nc_;
+  reduced_ = !p_state_.empty() && kinematic_rows_exact(A);
+  double* S = schur_.data();
+  for (int c = 0; c < nc; ++c) {
+    const double* column = A + core_index(c) * n;
+    if (core_contiguous_) {
+      std::copy_n(column + core_first_, nc, S + static_cast<long>(c) * nc);
+    } else {
+      for (int r = 0; r < nc; ++r) S[static_cast<long>(c) * nc + r] = column[core_[r]];
     }
   }
-  if (nc > 0) core_solution_ = lu_.solve(core_rhs_);
-  for (int r = 0; r < nc; ++r) x[core_[r]] = core_solution_[r];
   for (Block& b : blocks_) {
-    const int nb = static_cast<int>(b.index.size());
-    for (int i = 0; i < nb; ++i) {
-      double sum = b.local[i];
-      for (size_t kc = 0; kc < b.columns.size(); ++kc) {
-        sum -= b.coupling(i, kc) * core_solution_[b.columns[kc]];
-      }
-      x[b.index[i]] = sum;
+    bool ok = false;
+    switch (b.size) {
+      case 1:
+        ok = eliminate<1>(b, A);
+        break;
+      case 2:
+        ok = eliminate<2>(b, A);
+        break;
+      case 3:
+        ok = eliminate<3>(b, A);
+        break;
+      default:
+        ok = eliminate<4>(b, A);
+        break;
+    }
+    if (!ok) return false;
+  }
+  if (nc == 0) return true;
+  if (!reduced_) return factor(lu_, schur_);
+
+  // W = S_rr + S_rp G, keeping S_rp for the right-hand side.
+  const int nr = static_cast<int>(rest_.size()), np = static_cast<int>(p_state_.size());
+  for (int j = 0; j < nr; ++j) {
+    const double* s = S + static_cast<long>(rest_[j]) * nc;
+    double* w = reduced_matrix_.data() + static_cast<long>(j) * nr;
+    for (int i = 0; i < nr; ++i) w[i] = s[rest_[i]];
+  }
+  for (int k = 0; k < np; ++k) {
+    const double* s = S + static_cast<long>(p_core_[k]) * nc;
+    double* srp = schur_rp_.data() + static_cast<long>(k) * nr;
+    double* w = reduced_matrix_.data() + static_cast<long>(v_rest_[k]) * nr;
+    const double g = g_[k];
+    for (int i = 0; i < nr; ++i) {
+      srp[i] = s[rest_[i]];
+      w[i] += g * srp[i];
+    }
+  }
+  return factor(reduced_lu_, reduced_matrix_);
+}
+
+template <int NB>
+void BlockSchurSolver::forward(Block& b, const double* x) {
+  const int nc = nc_;
+  for (int i = 0; i < NB; ++i) {
+    double sum = 0;
+    for (int j = 0; j < NB; ++j) sum += b.inverse(i, j) * x[b.index[j]];
+    b.local[i] = sum;
+  }
+  const double* rows = core_rows_.data() + b.value_offset;
+  double* rhs = core_rhs_.data() + b.row_begin;
+  const int m = b.row_end - b.row_begin;
+  for (int r = 0; r < m; ++r) {
+    double sum = 0;
+    for (int j = 0; j < NB; ++j) sum += rows[j * nc + r] * b.local[j];
+    rhs[r] -= sum;
+  }
+}
+
+template <int NB>
+void BlockSchurSolver::backward(const Block& b, double* x) const {
+  const int* columns = columns_.data() + b.column_offset;
+  const double* coupling = coupling_.data() + b.value_offset;
+  const double* xc = core_solution_.data();
+  std::array<double, NB> sum;
+  for (int i = 0; i < NB; ++i) sum[i] = b.local[i];
+  for (int kc = 0; kc < b.ncols; ++kc) {
+    const double value = xc[columns[kc]];
+    for (int i = 0; i < NB; ++i) sum[i] -= coupling[kc * NB + i] * value;
+  }
+  for (int i = 0; i < NB; ++i) x[b.index[i]] = sum[i];
+}
+
+void BlockSchurSolver::solve(double* x) {
+  const int nc = nc_;
+  double* rhs = core_rhs_.data();
+  if (core_contiguous_) {
+    std::copy_n(x + core_first_, nc, rhs);
+  } else {
+    for (int r = 0; r < nc; ++r) rhs[r] = x[core_[r]];
+  }
+  for (Block& b : blocks_) {
+    switch (b.size) {
+      case 1:
+        forward<1>(b, x);
+        break;
+      case 2:
+        forward<2>(b, x);
+        break;
+      case 3:
+        forward<3>(b, x);
+        break;
+      default:
+        forward<4>(b, x);
+        break;
+    }
+  }
+  if (nc > 0 && reduced_) {
+    // W x_r = b_r - S_rp b_p (the p rows of the right-hand side are untouched by the blocks),
+    // then x_p = b_p + g x_v.
+    const int nr = static_cast<int>(rest_.size()), np = static_cast<int>(p_state_.size());
+    double* reduced_rhs = reduced_rhs_.data();
+    for (int i = 0; i < nr; ++i) reduced_rhs[i] = rhs[rest_[i]];
+    for (int k = 0; k < np; ++k) {
+      const double bp = rhs[p_core_[k]];
+      const double* srp = schur_rp_.data() + static_cast<long>(k) * nr;
+      for (int i = 0; i < nr; ++i) reduced_rhs[i] -= srp[i] * bp;
+    }
+    reduced_solution_.noalias() = reduced_lu_.solve(reduced_rhs_);
+    double* xc = core_solution_.data();
+    for (int i = 0; i < nr; ++i) xc[rest_[i]] = reduced_solution_[i];
+    for (int k = 0; k < np; ++k) {
+      xc[p_core_[k]] = rhs[p_core_[k]] + g_[k] * reduced_solution_[v_rest_[k]];
+    }
+  } else if (nc > 0) {
+    core_solution_.noalias() = lu_.solve(core_rhs_);
+  }
+  if (core_contiguous_) {
+    std::copy_n(core_solution_.data(), nc, x + core_first_);
+  } else {
+    for (int r = 0; r < nc; ++r) x[core_[r]] = core_solution_[r];
+  }
+  for (const Block& b : blocks_) {
+    switch (b.size) {
+      case 1:
+        backward<1>(b, x);
+        break;
+      case 2:
+        backward<2>(b, x);
+        break;
+      case 3:
+        backward<3>(b, x);
+        break;
+      default:
+        backward<4>(b, x);
+        break;
     }
   }
 }

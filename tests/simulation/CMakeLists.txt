@@ -9,3 +9,8 @@ target_compile_definitions(simulation_tests PRIVATE
   ALLMIN_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
   ALLMIN_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
 gtest_discover_tests(simulation_tests DISCOVERY_TIMEOUT 30)
+
+# Its own executable: it interposes malloc to count allocations.
+add_executable(block_schur_alloc_test block_schur_alloc_test.cpp)
+target_link_libraries(block_schur_alloc_test PRIVATE allmin_lib GTest::gtest_main allmin_warnings)
+gtest_discover_tests(block_schur_alloc_test DISCOVERY_TIMEOUT 30)

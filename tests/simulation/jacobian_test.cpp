@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/LU>
+#include <Eigen/SVD>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -14,6 +16,9 @@
 #include <map>
 #include <memory>
 #include <random>
+#include <sstream>
+#include <string>
+#include <utility>
 
 #include "controllers/controller.hpp"
 #include "controllers/lambda_controller.hpp"
@@ -64,6 +69,212 @@ TEST(BlockSchurSolver, MatchesDenseLu) {
   singular.row(7).setZero();
   EXPECT_FALSE(solver.factorize(singular.data()));
   EXPECT_THROW(BlockSchurSolver(4, {{0, 1}, {1, 2}}), std::invalid_argument);
+}
+
+// The solver's answer against FullPivLU's. Both are backward stable here (LU with partial
+// pivoting, O(1) growth on these diagonally dominant or near-identity matrices, and well
+// conditioned blocks), so the relative residual ||A x - b|| / (||A|| ||x||) (infinity norms) is
+// a small multiple of n eps: 1e3 eps holds for n <= 150 with room. The forward error is then
+// at most cond(A) times the sum of the two backward errors: 2e3 eps cond(A).
+void expect_solves_like_dense_lu(BlockSchurSolver& solver, const Eigen::MatrixXd& A,
+                                 const Eigen::VectorXd& b, const std::string& what) {
+  const double eps = std::numeric_limits<double>::epsilon();
+  Eigen::VectorXd x = b;
+  solver.solve(x.data());
+  const double norm_A = A.cwiseAbs().rowwise().sum().maxCoeff();
+  const double residual =
+      (A * x - b).lpNorm<Eigen::Infinity>() / (norm_A * x.lpNorm<Eigen::Infinity>());
+  EXPECT_LE(residual, 1e3 * eps) << what;
+  const Eigen::VectorXd reference = A.fullPivLu().solve(b);
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(A);
+  const Eigen::VectorXd sigma = svd.singularValues();
+  const double condition = sigma[0] / sigma[sigma.size() - 1];
+  const double error =
+      (x - reference).lpNorm<Eigen::Infinity>() / reference.lpNorm<Eigen::Infinity>();
+  EXPECT_LE(error, 2e3 * eps * condition) << what << " (cond " << condition << ")";
+  std::printf("%s: residual %.2g eps, error %.2g eps, cond %.3g\n", what.c_str(), residual / eps,
+              error / eps, condition);
+}
+
+// A Newton-like matrix with kinematic rows: in a canonical order, rows 0-5 are e_p - g_k e_v
+// with v = 6-11 (g_3 = 0: still exact), 12 is a further core state (like a root coordinate), 13-24
+// form blocks of sizes 1 to 4; everything else is random with +4 on the diagonal, entries
+// between different blocks zero. `permutation` renumbers the states (a non-contiguous core and
+// scattered kinematic rows).
+struct KinematicCase {
+  Eigen::MatrixXd A;
+  std::vector<std::vector<int>> blocks;
+  std::vector<std::pair<int, int>> pairs;
+  std::vector<int> state;  // canonical index -> state index
+};
+
+KinematicCase kinematic_case(bool permuted, unsigned seed) {
+  const int n = 25;
+  const std::vector<std::vector<int>> blocks = {
+      {13, 14}, {15, 16, 17}, {18}, {19, 20, 21, 22}, {23, 24}};
+  std::vector<int> group(n, -1);
+  for (size_t b = 0; b < blocks.size(); ++b) {
+    for (int i : blocks[b]) group[i] = static_cast<int>(b);
+  }
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> uniform(-1, 1);
+  Eigen::MatrixXd canonical(n, n);
+  for (int r = 0; r < n; ++r) {
+    for (int c = 0; c < n; ++c) {
+      const bool decoupled = group[r] >= 0 && group[c] >= 0 && group[r] != group[c];
+      canonical(r, c) = decoupled ? 0.0 : uniform(rng);
+    }
+    canonical(r, r) += 4;
+  }
+  for (int k = 0; k < 6; ++k) {
+    canonical.row(k).setZero();
+    canonical(k, k) = 1;
+    canonical(k, 6 + k) = k == 3 ? 0.0 : -(0.3 + 0.1 * k);
+  }
+  KinematicCase c;
+  c.state.resize(n);
+  for (int i = 0; i < n; ++i) c.state[i] = i;
+  if (permuted) std::shuffle(c.state.begin(), c.state.end(), rng);
+  c.A.resize(n, n);
+  for (int r = 0; r < n; ++r) {
+    for (int col = 0; col < n; ++col) c.A(c.state[r], c.state[col]) = canonical(r, col);
+  }
+  for (const auto& block : blocks) {
+    c.blocks.emplace_back();
+    for (int i : block) c.blocks.back().push_back(c.state[i]);
+  }
+  for (int k = 0; k < 6; ++k) c.pairs.emplace_back(c.state[k], c.state[6 + k]);
+  return c;
+}
+
+// With exact kinematic rows the reduced core (7 of 13 states) solves like a dense LU.
+TEST(BlockSchurSolver, KinematicRowsMatchDenseLu) {
+  for (const bool permuted : {false, true}) {
+    for (unsigned seed = 1; seed <= 3; ++seed) {
+      const KinematicCase c = kinematic_case(permuted, seed);
+      const int n = static_cast<int>(c.A.rows());
+      BlockSchurSolver solver(n, c.blocks, c.pairs);
+      EXPECT_EQ(solver.core_size(), 13);
+      ASSERT_TRUE(solver.factorize(c.A.data()));
+      EXPECT_TRUE(solver.reduced());
+      std::mt19937 rng(seed + 10);
+      std::uniform_real_distribution<double> uniform(-1, 1);
+      const Eigen::VectorXd b =
+          Eigen::VectorXd::NullaryExpr(n, [&](Eigen::Index) { return uniform(rng); });
+      std::ostringstream what;
+      what << (permuted ? "permuted" : "canonical") << " seed " << seed;
+      expect_solves_like_dense_lu(solver, c.A, b, what.str());
+      // A second solve with the same factorization (nothing left over from the first).
+      expect_solves_like_dense_lu(solver, c.A, 2 * b.reverse(), what.str() + ", second rhs");
+    }
+  }
+}
+
+// A declared kinematic row that is not exactly e_p - g e_v falls back to the whole core: each
+// of these perturbations would give a wrong answer if the reduction ignored it (the last two
+// by far less, but they must not be taken as exact either).
+TEST(BlockSchurSolver, InexactKinematicRowFallsBack) {
+  for (const bool permuted : {false, true}) {
+    const KinematicCase c = kinematic_case(permuted, 5);
+    const int n = static_cast<int>(c.A.rows());
+    const auto at = [&](int canonical_row, int canonical_column) {
+      return std::pair<int, int>(c.state[canonical_row], c.state[canonical_column]);
+    };
+    const std::vector<std::pair<std::string, std::pair<int, int>>> changes = {
+        {"core column", at(2, 12)},   {"another velocity", at(4, 9)},
+        {"block column", at(1, 16)},  {"velocity of a zero pair", at(3, 10)},
+        {"diagonal", at(0, 0)},       {"tiny entry", at(5, 13)},
+        {"denormal entry", at(5, 24)}};
+    for (const auto& [what, entry] : changes) {
+      Eigen::MatrixXd A = c.A;
+      double& a = A(entry.first, entry.second);
+      if (what == "diagonal") {
+        a = 1 + std::numeric_limits<double>::epsilon();
+      } else if (what == "tiny entry") {
+        a = 1e-300;
+      } else if (what == "denormal entry") {
+        a = std::numeric_limits<double>::denorm_min();
+      } else {
+        a = 0.25;
+      }
+      BlockSchurSolver solver(n, c.blocks, c.pairs);
+      ASSERT_TRUE(solver.factorize(A.data())) << what;
+      EXPECT_FALSE(solver.reduced()) << what;
+      const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(n, -1, 2);
+      expect_solves_like_dense_lu(solver, A, b,
+                                  std::string(permuted ? "permuted, " : "canonical, ") + what);
+    }
+    // A row's g is read from A: another value in the v column is still kinematic.
+    {
+      Eigen::MatrixXd A = c.A;
+      A(c.state[3], c.state[9]) = 0.25;
+      A(c.state[4], c.state[10]) = -1e-300;
+      BlockSchurSolver solver(n, c.blocks, c.pairs);
+      ASSERT_TRUE(solver.factorize(A.data()));
+      EXPECT_TRUE(solver.reduced());
+      expect_solves_like_dense_lu(solver, A, Eigen::VectorXd::LinSpaced(n, 2, -1), "other g");
+    }
+    // And back: the next exact matrix is reduced again.
+    BlockSchurSolver solver(n, c.blocks, c.pairs);
+    Eigen::MatrixXd A = c.A;
+    A(c.state[2], c.state[12]) = 0.25;
+    ASSERT_TRUE(solver.factorize(A.data()));
+    EXPECT_FALSE(solver.reduced());
+    ASSERT_TRUE(solver.factorize(c.A.data()));
+    EXPECT_TRUE(solver.reduced());
+    expect_solves_like_dense_lu(solver, c.A, Eigen::VectorXd::Ones(n), "reduced again");
+  }
+}
+
+// Singular or non-finite blocks and cores are reported (factorize false), reduced or not.
+TEST(BlockSchurSolver, SingularOrNonFiniteIsReported) {
+  for (const bool permuted : {false, true}) {
+    const KinematicCase c = kinematic_case(permuted, 6);
+    const int n = static_cast<int>(c.A.rows());
+    const auto s = [&](int canonical) { return c.state[canonical]; };
+    BlockSchurSolver solver(n, c.blocks, c.pairs);
+    ASSERT_TRUE(solver.factorize(c.A.data()));
+    // The 2 x 2 block {13, 14} and the 3 x 3 block {15, 16, 17} singular, with small integers
+    // (exact products: the closed forms' determinant is exactly zero, FMA or not).
+    Eigen::MatrixXd A = c.A;
+    A(s(13), s(13)) = 1, A(s(13), s(14)) = 2, A(s(14), s(13)) = 2, A(s(14), s(14)) = 4;
+    EXPECT_FALSE(solver.factorize(A.data()));
+    A = c.A;
+    const double rows3[3][3] = {{1, 2, 3}, {2, 4, 6}, {1, 1, 1}};
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) A(s(15 + i), s(15 + j)) = rows3[i][j];
+    }
+    EXPECT_FALSE(solver.factorize(A.data()));
+    // The 4 x 4 block singular (through the FullPivLU).
+    A = c.A;
+    for (int j : {19, 20, 21, 22}) A(s(22), s(j)) = A(s(19), s(j)) + A(s(20), s(j));
+    EXPECT_FALSE(solver.factorize(A.data()));
+    // A core row of zeros: the reduced core W is singular ...
+    A = c.A;
+    A.row(s(12)).setZero();
+    EXPECT_FALSE(solver.factorize(A.data()));
+    EXPECT_TRUE(solver.reduced());
+    // ... and with a kinematic row inexact, the whole core S.
+    A(s(1), s(12)) = 0.5;
+    EXPECT_FALSE(solver.factorize(A.data()));
+    EXPECT_FALSE(solver.reduced());
+    // Non-finite entries: in a core column, a block, a kinematic row (then the fallback LU).
+    for (const auto& [r, col] :
+         std::vector<std::pair<int, int>>{{12, 7}, {16, 15}, {18, 4}, {2, 8}, {0, 0}, {8, 16}}) {
+      for (const double bad :
+           {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
+        A = c.A;
+        A(s(r), s(col)) = bad;
+        EXPECT_FALSE(solver.factorize(A.data())) << r << ", " << col << ": " << bad;
+      }
+    }
+    ASSERT_TRUE(solver.factorize(c.A.data()));
+  }
+  EXPECT_THROW(BlockSchurSolver(4, {{0, 1}}, {{2, 2}}), std::invalid_argument);
+  EXPECT_THROW(BlockSchurSolver(4, {{0, 1}}, {{2, 1}}), std::invalid_argument);
+  EXPECT_THROW(BlockSchurSolver(5, {{0}}, {{1, 2}, {2, 3}}), std::invalid_argument);
+  EXPECT_THROW(BlockSchurSolver(5, {{0}}, {{1, 2}, {1, 3}}), std::invalid_argument);
+  EXPECT_THROW(BlockSchurSolver(5, {{0}}, {{1, 3}, {2, 3}}), std::invalid_argument);
 }
 
 struct JacobianCase {
