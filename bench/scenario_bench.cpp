@@ -205,7 +205,7 @@ void BM_BrakingNewtonAlgebra(benchmark::State& state) {
   const int n = layout.size;
   Data data(model);
   StructuredJacobian jacobian(model, options);
-  BlockSchurSolver solver(n, jacobian.local_blocks());
+  BlockSchurSolver solver(n, jacobian.local_blocks(), jacobian.kinematic_pairs());
   const RhsFunction rhs = [&](double t, const double* y, double* ydot) {
     data.muscle_excitation.setConstant(0.01);
     evaluate_rhs(model, data, options, t, y, ydot);

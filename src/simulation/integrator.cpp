@@ -264,7 +264,10 @@ void Integrator::reset(double t0, const Eigen::Ref<const Eigen::VectorXd>& y0) {
     s.matrix->ops->scaleaddi = fast_dense_scale_add_identity;
     s.matrix->ops->clone = fast_dense_clone;  // CVODE's saved Jacobian
     if (s.schur_solver()) {
-      if (!s.schur) s.schur = std::make_unique<BlockSchurSolver>(s.size, s.jacobian.local_blocks);
+      if (!s.schur) {
+        s.schur = std::make_unique<BlockSchurSolver>(s.size, s.jacobian.local_blocks,
+                                                     s.jacobian.kinematic_pairs);
+      }
       s.solver = SUNLinSolNewEmpty(s.context);
       s.solver->content = s.schur.get();
       s.solver->ops->gettype = schur_type;

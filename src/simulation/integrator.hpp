@@ -17,6 +17,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace allmin {
@@ -75,6 +76,10 @@ struct JacobianSupport {
   // J[a, b] = 0 for a and b in different groups: each couples only to itself and to the
   // indices in no group.
   std::vector<std::vector<int>> local_blocks;
+  // (row p, column v) pairs of indices in no group whose J row p is exactly e_v^T (a hinge's
+  // dq/dt = qd): the Schur solver then factors only the core without the p states, after
+  // checking each such row at every factorization (block_schur_solver.hpp). May be empty.
+  std::vector<std::pair<int, int>> kinematic_pairs;
 };
 
 struct IntegratorStats {

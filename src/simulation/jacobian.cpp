@@ -57,6 +57,15 @@ std::vector<std::vector<int>> StructuredJacobian::local_blocks() const {
   return blocks;
 }
 
+std::vector<std::pair<int, int>> StructuredJacobian::kinematic_pairs() const {
+  const int joints = model_.njoint_coordinates();
+  const int root_nq = model_.nq - joints, root_nv = model_.root_nv();
+  std::vector<std::pair<int, int>> pairs;
+  for (int k = 0; k < joints; ++k)
+    pairs.emplace_back(layout_.q + root_nq + k, layout_.qd + root_nv + k);
+  return pairs;
+}
+
 int StructuredJacobian::evaluate(Data& data, const RhsFunction& rhs,
                                  const ExcitationFunction& open_loop, double t, const double* y,
                                  double* jacobian) {

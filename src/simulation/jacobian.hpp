@@ -17,6 +17,7 @@
 
 #include <Eigen/Core>
 #include <functional>
+#include <utility>
 #include <vector>
 
 #include "contact/contact.hpp"
@@ -35,6 +36,11 @@ class StructuredJacobian {
   // The state groups that couple only to q and qd: {l_CE_m, gamma_m} per muscle, the three
   // anchor coordinates per contact pair.
   std::vector<std::vector<int>> local_blocks() const;
+  // The (q, qd) state pairs of the joint coordinates, whose J row q is exactly e_qd^T: the
+  // rhs sets dq/dt = qd for them and the q rows' difference quotients are exact (the step is
+  // exact in binary); a free root's 7 position rows (R v, quaternion rates) are not among
+  // them.
+  std::vector<std::pair<int, int>> kinematic_pairs() const;
 
   // Writes the stimulation u at t before any controller acts (what `rhs` starts from).
   using ExcitationFunction = std::function<void(double t, Eigen::VectorXd& u)>;

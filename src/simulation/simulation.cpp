@@ -46,6 +46,7 @@ Simulation::Simulation(const Model& model, const IntegratorSettings& settings,
   // The Newton matrix from the model's structure (jacobian.hpp, block_schur_solver.hpp).
   JacobianSupport support;
   support.local_blocks = jacobian_.local_blocks();
+  support.kinematic_pairs = jacobian_.kinematic_pairs();
   support.evaluate = [this](double t, const double* y, const double*, double* jacobian) {
     return jacobian_.evaluate(
         data_, [this](double tt, const double* yy, double* ydot) { evaluate(tt, yy, ydot); },

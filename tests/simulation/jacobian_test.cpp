@@ -423,6 +423,56 @@ TEST(StructuredJacobian, MatchesDifferenceQuotients) {
   }
 }
 
+// The Newton matrices I - g J of the three Jacobian cases (fixed pelvis; a free root, whose
+// quaternion rows are not kinematic; braking with a prescribed root and ten contacts) at a
+// typical BDF step and a long one: the q rows of the structured Jacobian are exact, so the
+// reduction applies, and the solve matches a dense LU (bound of expect_solves_like_dense_lu).
+// CVODE's difference quotients are not exact there: the fallback's answer matches too.
+TEST(BlockSchurSolver, NewtonMatricesMatchDenseLu) {
+  for (const JacobianCase& c : jacobian_cases()) {
+    RhsOptions options;
+    options.root_motion = c.vehicle.get();
+    ContactData contact_data(c.contacts);
+    if (!c.contacts.pairs.empty())
+      options.contacts = &c.contacts, options.contact_data = &contact_data;
+    const int n = state_layout(c.model, options).size;
+    Data data(c.model);
+    data.muscle_excitation.setConstant(0.4);
+    const RhsFunction rhs = [&](double t, const double* y, double* ydot) {
+      evaluate_rhs(c.model, data, options, t, y, ydot);
+    };
+    StructuredJacobian structured(c.model, options);
+    const auto pairs = structured.kinematic_pairs();
+    EXPECT_EQ(static_cast<int>(pairs.size()), c.model.njoint_coordinates());
+    Eigen::MatrixXd J(n, n);
+    structured.evaluate(data, rhs, {}, c.t, c.y.data(), J.data());
+    for (const auto& [p, v] : pairs) {
+      ASSERT_EQ(J(p, v), 1.0) << state_name(c.model, p);
+      ASSERT_EQ(J.row(p).cwiseAbs().sum(), 1.0) << state_name(c.model, p);
+    }
+    BlockSchurSolver solver(n, structured.local_blocks(), pairs);
+    std::mt19937 rng(8);
+    std::uniform_real_distribution<double> uniform(-1, 1);
+    const Eigen::VectorXd b =
+        Eigen::VectorXd::NullaryExpr(n, [&](Eigen::Index) { return uniform(rng); });
+    for (const double g : {1e-3, 2e-2}) {
+      const Eigen::MatrixXd A = Eigen::MatrixXd::Identity(n, n) - g * J;
+      ASSERT_TRUE(solver.factorize(A.data()));
+      EXPECT_TRUE(solver.reduced());
+      std::ostringstream what;
+      what << "n " << n << ", g " << g;
+      expect_solves_like_dense_lu(solver, A, b, what.str());
+      // The q rows with a rounding-level error, as a difference quotient of CVODE's gives them.
+      Eigen::MatrixXd inexact = A;
+      inexact(pairs[0].first, pairs[0].first) += std::numeric_limits<double>::epsilon();
+      inexact(pairs[1].first, pairs[0].second) = 1e-14;
+      ASSERT_TRUE(solver.factorize(inexact.data()));
+      EXPECT_FALSE(solver.reduced());
+      expect_solves_like_dense_lu(solver, inexact, b, what.str() + ", not kinematic");
+    }
+  }
+}
+
 // The joint angles of a scenario run every output row (columns q/<dof>).
 std::vector<VecX> scenario_angles(const LoadedScenario& loaded, const IntegratorSettings& settings,
                                   RunSummary* summary = nullptr) {
