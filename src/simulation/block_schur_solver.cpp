@@ -134,6 +134,9 @@ BlockSchurSolver::BlockSchurSolver(int size, const std::vector<std::vector<int>>
     rest_.push_back(c);
   }
   for (const int v : v_core_) v_rest_.push_back(rest_position[v]);
+  p_contiguous_ = !p_state_.empty();
+  for (size_t k = 1; k < p_state_.size(); ++k)
+    p_contiguous_ &= p_state_[k] == p_state_[0] + static_cast<int>(k);
   const int nr = static_cast<int>(rest_.size()), np = static_cast<int>(p_state_.size());
   g_.assign(np, 0.0);
   if (np > 0) {
@@ -159,11 +162,22 @@ bool BlockSchurSolver::kinematic_rows_exact(const double* A) {
     if (!std::isfinite(g_[k])) return false;
     expected += g_[k] != 0;
   }
-  long nonzeros = 0;
-  const int* p = p_state_.data();
-  for (long j = 0; j < n; ++j) {
-    const double* column = A + j * n;
-    for (int k = 0; k < np; ++k) nonzeros += column[p[k]] != 0;  // NaN counts
+  long nonzeros = 0;  // NaN counts
+  if (p_contiguous_) {
+    // A branch-free count over one range per column: vectorized.
+    const double* rows = A + p_state_[0];
+    for (long j = 0; j < n; ++j) {
+      const double* column = rows + j * n;
+      int count = 0;
+      for (int k = 0; k < np; ++k) count += column[k] != 0;
+      nonzeros += count;
+    }
+  } else {
+    const int* p = p_state_.data();
+    for (long j = 0; j < n; ++j) {
+      const double* column = A + j * n;
+      for (int k = 0; k < np; ++k) nonzeros += column[p[k]] != 0;
+    }
   }
   return nonzeros == expected;
 }

@@ -98,6 +98,7 @@ class BlockSchurSolver {
   std::vector<int> p_state_, v_state_, p_core_, v_core_, v_rest_;
   std::vector<int> rest_;  // core positions not in a kinematic row
   std::vector<double> g_;
+  bool p_contiguous_ = false;  // p_state_ is one range (a hinge model's q)
   bool reduced_ = false;
   Eigen::MatrixXd reduced_matrix_, schur_rp_;  // W and S_rp
   Eigen::PartialPivLU<Eigen::MatrixXd> reduced_lu_;
