@@ -188,9 +188,17 @@ bool BlockSchurSolver::eliminate(Block& b, const double* A) {
   using Vector = Eigen::Matrix<double, NB, 1>;
   const long n = size_;
   const int nc = nc_;
+  // Locals: the stores below through int* and double* could otherwise alias the members, which
+  // the compiler would reload every iteration.
+  std::array<long, NB> idx;
+  for (int i = 0; i < NB; ++i) idx[i] = b.index[i];
+  const bool contiguous = core_contiguous_;
+  const long first = core_first_;
+  const int* core = core_.data();
+  const auto core_state = [&](int c) { return contiguous ? first + c : long{core[c]}; };
   Matrix block, inverse;
   for (int j = 0; j < NB; ++j) {
-    for (int i = 0; i < NB; ++i) block(i, j) = A[b.index[j] * n + b.index[i]];
+    for (int i = 0; i < NB; ++i) block(i, j) = A[idx[j] * n + idx[i]];
   }
   if (!invert_small(block, inverse)) return false;
   b.inverse.template topLeftCorner<NB, NB>() = inverse;
@@ -202,11 +210,11 @@ bool BlockSchurSolver::eliminate(Block& b, const double* A) {
   double nonfinite = 0;  // sum of 0 * entry: 0 unless an entry is infinite or NaN
   int k = 0;
   for (int c = 0; c < nc; ++c) {
-    const double* column = A + core_index(c) * n;
+    const double* column = A + core_state(c) * n;
     Vector a;
     bool nonzero = false;
     for (int i = 0; i < NB; ++i) {
-      a[i] = column[b.index[i]];
+      a[i] = column[idx[i]];
       nonzero |= a[i] != 0;
     }
     if (!nonzero) continue;
@@ -224,15 +232,15 @@ bool BlockSchurSolver::eliminate(Block& b, const double* A) {
   // The range of core rows reaching the block (a muscle: every qd row, through M^-1).
   int lo = nc, hi = 0;
   for (int j = 0; j < NB; ++j) {
-    const double* column = A + b.index[j] * n;
+    const double* column = A + idx[j] * n;
     for (int r = 0; r < lo; ++r) {
-      if (column[core_index(r)] != 0) {
+      if (column[core_state(r)] != 0) {
         lo = r;
         break;
       }
     }
     for (int r = nc; r > hi; --r) {
-      if (column[core_index(r - 1)] != 0) {
+      if (column[core_state(r - 1)] != 0) {
         hi = r;
         break;
       }
@@ -244,12 +252,12 @@ bool BlockSchurSolver::eliminate(Block& b, const double* A) {
   const int m = hi - lo;
   double* rows = core_rows_.data() + b.value_offset;
   for (int j = 0; j < NB; ++j) {
-    const double* column = A + b.index[j] * n;
+    const double* column = A + idx[j] * n;
     double* to = rows + j * nc;
-    if (core_contiguous_) {
-      std::copy_n(column + core_first_ + lo, m, to);
+    if (contiguous) {
+      std::copy_n(column + first + lo, m, to);
     } else {
-      for (int r = 0; r < m; ++r) to[r] = column[core_[lo + r]];
+      for (int r = 0; r < m; ++r) to[r] = column[core[lo + r]];
     }
   }
 
