@@ -35,6 +35,9 @@ class PiecewiseLinear {
     }
   }
 
+  // The knot times: where value() may have a kink (the breakpoints of an integration).
+  const std::vector<double>& times() const { return t_; }
+
   T value(double t) const {
     if (t <= t_.front()) return y_.front();
     if (t >= t_.back()) return y_.back();

@@ -72,6 +72,21 @@ void write_opensim_states(const Model& model, const fs::path& file, const std::v
   }
 }
 
+// The knot times of every piecewise-linear input: stimulation, vehicle motion, loads.
+std::vector<double> input_breakpoints(const Scenario& scenario) {
+  std::vector<double> times;
+  const auto add = [&times](const std::vector<double>& knots) {
+    times.insert(times.end(), knots.begin(), knots.end());
+  };
+  for (const PiecewiseLinear<double>& u : scenario.stimulation) add(u.times());
+  if (scenario.root_motion) add(scenario.vehicle_motion.times);
+  for (const PrescribedLoad& load : scenario.loads) {
+    add(load.force.times());
+    add(load.torque.times());
+  }
+  return times;
+}
+
 // The progress bar on a terminal: [#####.....]  45 %  0.225 / 0.500 s.
 void show_progress(std::ostream& out, double t, double duration) {
   constexpr int kWidth = 30;
@@ -158,6 +173,7 @@ RunSummary run_scenario(const Model& model, const Scenario& scenario, const std:
     for (size_t m = 0; m < scenario.stimulation.size(); ++m)
       u[m] = scenario.stimulation[m].value(t);
   });
+  sim.set_breakpoints(input_breakpoints(scenario));
   for (const ControllerSpec& spec : scenario.controllers) sim.add_controller(make_controller(spec));
   const bool controlled = !scenario.controllers.empty();
   std::vector<EquilibriumStatus> statuses;

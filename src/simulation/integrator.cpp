@@ -283,9 +283,15 @@ void Integrator::reset(double t0, const Eigen::Ref<const Eigen::VectorXd>& y0) {
   }
 }
 
-void Integrator::advance_to(double t_out, Eigen::Ref<Eigen::VectorXd> y_out) {
+void Integrator::advance_to(double t_out, Eigen::Ref<Eigen::VectorXd> y_out, double stop_time) {
   Impl& s = *impl_;
   if (!s.memory) throw IntegrationError(s.t, "advance_to before reset");
+  // SUNDIALS clears a stop time once reached, so it is set again on every call.
+  if (std::isfinite(stop_time) && s.settings.kind != IntegratorKind::fixed_step) {
+    s.check(
+        s.cvode() ? CVodeSetStopTime(s.memory, stop_time) : ERKStepSetStopTime(s.memory, stop_time),
+        "SetStopTime");
+  }
   double t_reached = s.t;
   const auto solver_failure = [&](int flag) {
     if (!s.rhs_failure.empty()) throw IntegrationError(s.rhs_failure_time, s.rhs_failure);
@@ -296,9 +302,13 @@ void Integrator::advance_to(double t_out, Eigen::Ref<Eigen::VectorXd> y_out) {
     throw IntegrationError(t_reached, message.str());
   };
   if (!s.step_hook) {
-    const int flag = s.cvode() ? CVode(s.memory, t_out, s.y, &t_reached, CV_NORMAL)
-                               : ERKStepEvolve(s.memory, t_out, s.y, &t_reached, ARK_NORMAL);
-    if (flag < 0) solver_failure(flag);
+    // A stop time reached exactly at an earlier t_out stays set, and the next call returns
+    // there first (TSTOP_RETURN before t_out): go on.
+    do {
+      const int flag = s.cvode() ? CVode(s.memory, t_out, s.y, &t_reached, CV_NORMAL)
+                                 : ERKStepEvolve(s.memory, t_out, s.y, &t_reached, ARK_NORMAL);
+      if (flag < 0) solver_failure(flag);
+    } while (t_reached < t_out);
   } else {
     // One accepted step at a time, each shown to the hook, until the internal time passes
     // t_out; then y(t_out) from the same interpolant the NORMAL mode uses.
@@ -312,12 +322,14 @@ void Integrator::advance_to(double t_out, Eigen::Ref<Eigen::VectorXd> y_out) {
         t_reached = t_internal;
         solver_failure(s.cvode() ? CV_TOO_MUCH_WORK : ARK_TOO_MUCH_WORK);
       }
+      const double t_before = t_internal;
       const int flag = s.cvode() ? CVode(s.memory, t_out, s.y, &t_internal, CV_ONE_STEP)
                                  : ERKStepEvolve(s.memory, t_out, s.y, &t_internal, ARK_ONE_STEP);
       if (flag < 0) {
         t_reached = t_internal;
         solver_failure(flag);
       }
+      if (!(t_internal > t_before)) continue;  // a stop time reached before: no new step
       s.check(s.cvode() ? CVodeGetDky(s.memory, t_internal, 1, s.dydt)
                         : ERKStepGetDky(s.memory, t_internal, 1, s.dydt),
               "GetDky");

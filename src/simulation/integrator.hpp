@@ -13,6 +13,7 @@
 
 #include <Eigen/Core>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -112,8 +113,13 @@ class Integrator {
   // The limit on the internal step [s] (0: none), from the next reset().
   void set_max_step(double max_step);
   const IntegratorSettings& settings() const;
-  // Integrates to t_out > time() and writes y(t_out). Throws IntegrationError.
-  void advance_to(double t_out, Eigen::Ref<Eigen::VectorXd> y_out);
+  // Integrates to t_out > time() and writes y(t_out). Throws IntegrationError. With a
+  // `stop_time` >= t_out the adaptive integrators take no step past it (SUNDIALS' stop time)
+  // and land on it exactly: for an input with a kink there, no step straddles the kink. Set
+  // it on every call until it is passed: internally they may run ahead of t_out. The
+  // fixed-step integrator ignores it (its steps are its grid).
+  void advance_to(double t_out, Eigen::Ref<Eigen::VectorXd> y_out,
+                  double stop_time = std::numeric_limits<double>::infinity());
   double time() const;
   IntegratorStats stats() const;
   // The last step's estimated local error of each state times its error weight

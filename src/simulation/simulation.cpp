@@ -1,6 +1,8 @@
 #include "simulation/simulation.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -181,15 +183,32 @@ const Eigen::VectorXd& Simulation::step(double dt) {
   return advance_to(time_ + dt);
 }
 
+void Simulation::set_breakpoints(std::vector<double> times) {
+  std::sort(times.begin(), times.end());
+  times.erase(std::unique(times.begin(), times.end()), times.end());
+  times.erase(times.begin(), std::upper_bound(times.begin(), times.end(), 0.0));
+  breakpoints_ = std::move(times);
+}
+
 const Eigen::VectorXd& Simulation::advance_to(double t) {
   if (!started_) throw std::logic_error("advance_to before reset");
   if (!(t > time_)) {
     throw std::invalid_argument("advance_to: t = " + std::to_string(t) +
                                 " is not after the current time " + std::to_string(time_));
   }
-  integrator_.advance_to(t, scratch_);  // throws; y_ and time_ keep the last good state
-  y_ = scratch_;
-  time_ = t;
+  // To each breakpoint on the way, then to t, always with the next breakpoint as the stop
+  // time (the integrator may run ahead of its last output). A breakpoint within rounding of t
+  // is t (output times k / rate meet knots such as 0.16 only so).
+  while (time_ < t) {
+    const auto next = std::upper_bound(breakpoints_.begin(), breakpoints_.end(),
+                                       time_ + 1e-12 * std::max(1.0, time_));
+    double stop = next == breakpoints_.end() ? std::numeric_limits<double>::infinity() : *next;
+    if (std::abs(stop - t) <= 1e-12 * std::max(1.0, t)) stop = t;
+    const double target = std::min(stop, t);
+    integrator_.advance_to(target, scratch_, stop);  // throws; y_, time_ keep the last good state
+    y_ = scratch_;
+    time_ = target;
+  }
   // The integrator's last evaluation may lie past t; evaluate once at (t, y) so that data()
   // and contact_data() describe the returned state.
   evaluate(t, y_.data(), scratch_.data());

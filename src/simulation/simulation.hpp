@@ -41,6 +41,11 @@ class Simulation {
   // (time, state name) on failure; the last good state stays available.
   const Eigen::VectorXd& step(double dt);
   const Eigen::VectorXd& advance_to(double t);
+  // Times where an input (stimulation, vehicle motion, loads) has a kink: advance_to stops the
+  // integrator at each one it passes, so that no step straddles a kink (a step across one is
+  // accurate only to first order in its distance from the step's ends, whatever the
+  // tolerance). Any order; duplicates and times <= 0 are ignored.
+  void set_breakpoints(std::vector<double> times);
 
   double time() const { return time_; }
   const Eigen::VectorXd& state() const { return y_; }
@@ -93,6 +98,7 @@ class Simulation {
   double user_max_step_ = 0;      // the settings' max_step, before the delays limit it
   long history_evaluations_ = 0;  // right-hand sides of the step hook since reset()
   Eigen::VectorXd open_loop_, y_, hook_ydot_, scratch_;
+  std::vector<double> breakpoints_;  // sorted, unique, > 0
   double time_ = 0;
   bool started_ = false;
 

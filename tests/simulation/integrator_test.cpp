@@ -222,5 +222,48 @@ TEST(Integrator, ArmFlexionImplicitAndExplicitAgree) {
               cvode8, erk8);
 }
 
+// A stop time: y' = 1 + max(0, t - 0.3) has a kink at t = 0.3 (y = t + (t - 0.3)^2 / 2).
+// With 0.3 as the stop time no right-hand side is evaluated past it before the integrator
+// lands on it, and the integration then continues from there: a later call without a stop
+// time must not return the stop time's state (SUNDIALS keeps a stop time reached exactly at
+// an output and returns there first), with or without the per-step hook.
+TEST(Integrator, StopTimeIsNeverPassedAndIntegrationGoesOn) {
+  for (const IntegratorKind kind : {IntegratorKind::cvode_bdf, IntegratorKind::arkode_erk}) {
+    for (const bool hook : {false, true}) {
+      SCOPED_TRACE(testing::Message() << to_string(kind) << (hook ? ", step hook" : ""));
+      double latest = 0;  // the latest time f was evaluated at
+      IntegratorSettings settings;
+      settings.kind = kind;
+      settings.rtol = 1e-9;
+      settings.atol = 1e-10;
+      Integrator integrator(
+          1,
+          [&latest](double t, const double*, double* ydot) {
+            latest = std::max(latest, t);
+            ydot[0] = 1 + std::max(0.0, t - 0.3);
+          },
+          settings);
+      if (hook) integrator.set_step_hook([](double, const double*, const double*) {});
+      integrator.reset(0, Eigen::VectorXd::Zero(1));
+      Eigen::VectorXd y(1);
+      integrator.advance_to(0.25, y, 0.3);
+      EXPECT_LE(latest, 0.3);
+      integrator.advance_to(0.3, y, 0.3);
+      EXPECT_LE(latest, 0.3 * (1 + 1e-12));
+      EXPECT_NEAR(y[0], 0.3, 1e-12);  // f = 1 up to the kink: exact but for rounding
+      const auto exact = [](double t) { return t + 0.5 * (t - 0.3) * (t - 0.3); };
+      for (const double t : {0.35, 0.5, 1.0}) {
+        integrator.advance_to(t, y);
+        EXPECT_EQ(integrator.time(), t);
+        // The global error of rtol-controlled steps, the first of which still carry the
+        // multistep history from before the kink: a few times rtol |y| (3.9e-9 at t = 0.35
+        // for BDF when written), bounded by 100 rtol |y|. A return of y(0.3) would be off by
+        // at least 0.05, 1e5 times more.
+        EXPECT_NEAR(y[0], exact(t), 100 * settings.rtol * exact(t)) << "t = " << t;
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace allmin
