@@ -91,6 +91,15 @@ struct BrakingStates {
                         loaded.model.root_position};
   std::vector<VecX> y;
   std::vector<double> t;
+  // The right-hand side's options for these states: the vehicle's motion, the scenario's
+  // contacts writing into `contact_data`.
+  RhsOptions rhs_options(ContactData& contact_data) const {
+    RhsOptions options;
+    options.root_motion = &vehicle;
+    options.contacts = &loaded.scenario.contacts;
+    options.contact_data = &contact_data;
+    return options;
+  }
   BrakingStates() {
     RhsOptions options;
     options.root_motion = &vehicle;
@@ -128,10 +137,7 @@ void BM_BrakingStage(benchmark::State& state) {
                                        "whole right-hand side"};
   state.SetLabel(kNames[stage]);
   ContactData contact_data(contacts);
-  RhsOptions options;
-  options.root_motion = &b.vehicle;
-  options.contacts = &contacts;
-  options.contact_data = &contact_data;
+  const RhsOptions options = b.rhs_options(contact_data);
   const StateLayout layout = state_layout(model, options);
   VecX ydot(layout.size);
   std::vector<Data> prepared;
@@ -197,10 +203,7 @@ void BM_BrakingNewtonAlgebra(benchmark::State& state) {
                                        "Schur solve"};
   state.SetLabel(kNames[part]);
   ContactData contact_data(contacts);
-  RhsOptions options;
-  options.root_motion = &b.vehicle;
-  options.contacts = &contacts;
-  options.contact_data = &contact_data;
+  const RhsOptions options = b.rhs_options(contact_data);
   const StateLayout layout = state_layout(model, options);
   const int n = layout.size;
   Data data(model);

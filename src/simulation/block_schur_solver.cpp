@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
 
 namespace allmin {
 
@@ -49,6 +50,22 @@ bool invert_small(const Matrix& A, Matrix& inverse) {
     if (!lu.isInvertible()) return false;
     inverse = lu.inverse();
     return inverse.allFinite();
+  }
+}
+
+// Calls f(std::integral_constant<int, NB>{}) for a block of `size` entries (1 to 4), so that
+// the per-block loops are compiled for each fixed size.
+template <class F>
+void with_block_size(int size, F&& f) {
+  switch (size) {
+    case 1:
+      return f(std::integral_constant<int, 1>{});
+    case 2:
+      return f(std::integral_constant<int, 2>{});
+    case 3:
+      return f(std::integral_constant<int, 3>{});
+    default:
+      return f(std::integral_constant<int, 4>{});
   }
 }
 
@@ -301,20 +318,7 @@ bool BlockSchurSolver::factorize(const double* A) {
   }
   for (Block& b : blocks_) {
     bool ok = false;
-    switch (b.size) {
-      case 1:
-        ok = eliminate<1>(b, A);
-        break;
-      case 2:
-        ok = eliminate<2>(b, A);
-        break;
-      case 3:
-        ok = eliminate<3>(b, A);
-        break;
-      default:
-        ok = eliminate<4>(b, A);
-        break;
-    }
+    with_block_size(b.size, [&](auto nb) { ok = eliminate<nb()>(b, A); });
     if (!ok) return false;
   }
   if (nc == 0) return true;
@@ -380,22 +384,7 @@ void BlockSchurSolver::solve(double* x) {
   } else {
     for (int r = 0; r < nc; ++r) rhs[r] = x[core_[r]];
   }
-  for (Block& b : blocks_) {
-    switch (b.size) {
-      case 1:
-        forward<1>(b, x);
-        break;
-      case 2:
-        forward<2>(b, x);
-        break;
-      case 3:
-        forward<3>(b, x);
-        break;
-      default:
-        forward<4>(b, x);
-        break;
-    }
-  }
+  for (Block& b : blocks_) with_block_size(b.size, [&](auto nb) { forward<nb()>(b, x); });
   if (nc > 0 && reduced_) {
     // W x_r = b_r - S_rp b_p (the p rows of the right-hand side are untouched by the blocks),
     // then x_p = b_p + g x_v.
@@ -421,22 +410,7 @@ void BlockSchurSolver::solve(double* x) {
   } else {
     for (int r = 0; r < nc; ++r) x[core_[r]] = core_solution_[r];
   }
-  for (const Block& b : blocks_) {
-    switch (b.size) {
-      case 1:
-        backward<1>(b, x);
-        break;
-      case 2:
-        backward<2>(b, x);
-        break;
-      case 3:
-        backward<3>(b, x);
-        break;
-      default:
-        backward<4>(b, x);
-        break;
-    }
-  }
+  for (const Block& b : blocks_) with_block_size(b.size, [&](auto nb) { backward<nb()>(b, x); });
 }
 
 }  // namespace allmin

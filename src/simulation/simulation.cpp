@@ -199,11 +199,12 @@ const Eigen::VectorXd& Simulation::advance_to(double t) {
   // To each breakpoint on the way, then to t, always with the next breakpoint as the stop
   // time (the integrator may run ahead of its last output). A breakpoint within rounding of t
   // is t (output times k / rate meet knots such as 0.16 only so).
+  const auto rounding = [](double time) { return 1e-12 * std::max(1.0, time); };
   while (time_ < t) {
-    const auto next = std::upper_bound(breakpoints_.begin(), breakpoints_.end(),
-                                       time_ + 1e-12 * std::max(1.0, time_));
+    const auto next =
+        std::upper_bound(breakpoints_.begin(), breakpoints_.end(), time_ + rounding(time_));
     double stop = next == breakpoints_.end() ? std::numeric_limits<double>::infinity() : *next;
-    if (std::abs(stop - t) <= 1e-12 * std::max(1.0, t)) stop = t;
+    if (std::abs(stop - t) <= rounding(t)) stop = t;
     const double target = std::min(stop, t);
     integrator_.advance_to(target, scratch_, stop);  // throws; y_, time_ keep the last good state
     y_ = scratch_;
