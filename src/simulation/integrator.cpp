@@ -68,6 +68,18 @@ int schur_free(SUNLinearSolver solver) {
   return SUNLS_SUCCESS;
 }
 
+// The solver's counters of one stretch of integration added to a total (not `events`).
+void add_counts(IntegratorStats& total, const IntegratorStats& part) {
+  total.steps += part.steps;
+  total.rhs_evaluations += part.rhs_evaluations;
+  total.jacobian_evaluations += part.jacobian_evaluations;
+  total.error_test_failures += part.error_test_failures;
+  total.linear_setups += part.linear_setups;
+  total.nonlinear_iterations += part.nonlinear_iterations;
+  total.nonlinear_failures += part.nonlinear_failures;
+  total.event_evaluations += part.event_evaluations;
+}
+
 }  // namespace
 
 struct Integrator::Impl {
@@ -87,11 +99,26 @@ struct Integrator::Impl {
   JacobianSupport jacobian;
   std::unique_ptr<BlockSchurSolver> schur;
   long jacobian_rhs_evaluations = 0;  // right-hand sides inside jacobian.evaluate
+  EventSupport events;
+  std::vector<int> falling;  // the root finder's report, one entry per event function
+  // CVodeReInit zeroes CVODE's counters: those of the integration since reset(), before the
+  // last restart.
+  IntegratorStats before_restart;
+  long events_located = 0;
+  Eigen::MatrixXd last_jacobian;  // with events: the last one evaluated
+  bool have_last_jacobian = false, reuse_jacobian_once = false;
+  // A mode switch found past the last output (single steps may run ahead of it): handled at
+  // the start of the next advance_to, from the interpolant.
+  bool switch_pending = false;
+  double pending_time = 0;
   // Why the right-hand side failed, reported after the solver returns.
   std::string rhs_failure;
   double rhs_failure_time = 0;
 
   bool cvode() const { return settings.kind == IntegratorKind::cvode_bdf; }
+  void switch_modes_at(double t_event, double stop_time);
+  IntegratorStats solver_counts() const;  // since the last (re)initialisation
+  bool root_return(int flag) const { return flag == (cvode() ? CV_ROOT_RETURN : ARK_ROOT_RETURN); }
 
   // The SUNDIALS callback: calls rhs, turns exceptions and non-finite derivatives into an
   // unrecoverable failure (-1) with a message naming time and state.
@@ -121,8 +148,20 @@ struct Integrator::Impl {
                                N_Vector, N_Vector) {
     Impl& self = *static_cast<Impl*>(user);
     try {
-      self.jacobian_rhs_evaluations += self.jacobian.evaluate(
-          t, N_VGetArrayPointer(y), N_VGetArrayPointer(fy), SUNDenseMatrix_Data(J));
+      double* out = SUNDenseMatrix_Data(J);
+      const Eigen::Index n = self.size;
+      if (self.reuse_jacobian_once && self.have_last_jacobian) {
+        // The first Newton matrix after a mode switch's restart (switch_modes_at).
+        self.reuse_jacobian_once = false;
+        Eigen::Map<Eigen::MatrixXd>(out, n, n) = self.last_jacobian;
+        return 0;
+      }
+      self.jacobian_rhs_evaluations +=
+          self.jacobian.evaluate(t, N_VGetArrayPointer(y), N_VGetArrayPointer(fy), out);
+      if (self.events.count > 0) {
+        self.last_jacobian = Eigen::Map<Eigen::MatrixXd>(out, n, n);  // allocated in reset()
+        self.have_last_jacobian = true;
+      }
     } catch (const std::exception& e) {
       self.fail(t, e.what());
       return -1;
@@ -130,6 +169,16 @@ struct Integrator::Impl {
     return 0;
   }
 
+  static int event_callback(double t, N_Vector y, double* g, void* user) {
+    Impl& self = *static_cast<Impl*>(user);
+    try {
+      self.events.evaluate(t, N_VGetArrayPointer(y), g);
+    } catch (const std::exception& e) {
+      self.fail(t, e.what());
+      return -1;
+    }
+    return 0;
+  }
   bool structured_jacobian() const {
     return settings.jacobian == JacobianMethod::structured && jacobian.evaluate;
   }
@@ -209,6 +258,10 @@ Integrator::~Integrator() {
   if (impl_->context) SUNContext_Free(&impl_->context);
 }
 
+void Integrator::set_events(EventSupport events) {
+  impl_->events = std::move(events);
+}
+
 void Integrator::set_jacobian(JacobianSupport jacobian) {
   impl_->jacobian = std::move(jacobian);
   impl_->schur.reset();
@@ -220,6 +273,11 @@ void Integrator::reset(double t0, const Eigen::Ref<const Eigen::VectorXd>& y0) {
   s.t = t0;
   s.jacobian_rhs_evaluations = 0;
   s.rhs_failure.clear();
+  s.before_restart = IntegratorStats{};
+  s.events_located = 0;
+  s.switch_pending = false;
+  s.reuse_jacobian_once = s.have_last_jacobian = false;
+  if (s.events.count > 0 && s.structured_jacobian()) s.last_jacobian.resize(s.size, s.size);
   s.y = N_VNew_Serial(s.size, s.context);
   install_fast_serial_ops(s.y);  // the integrators' work vectors are clones of y
   s.dydt = N_VNew_Serial(s.size, s.context);
@@ -281,13 +339,55 @@ void Integrator::reset(double t0, const Eigen::Ref<const Eigen::VectorXd>& y0) {
       s.check(ERKStepSetFixedStep(s.memory, o.fixed_step), "ERKStepSetFixedStep");
     }
   }
+  if (s.events.count > 0) {
+    // Only falls through 0 are switches (a margin may start a mode at 0 and rise).
+    s.falling.assign(s.events.count, -1);
+    if (s.cvode()) {
+      s.check(CVodeRootInit(s.memory, s.events.count, &Impl::event_callback), "CVodeRootInit");
+      s.check(CVodeSetRootDirection(s.memory, s.falling.data()), "CVodeSetRootDirection");
+      s.check(CVodeSetNoInactiveRootWarn(s.memory), "CVodeSetNoInactiveRootWarn");
+    } else {
+      s.check(ERKStepRootInit(s.memory, s.events.count, &Impl::event_callback), "ERKStepRootInit");
+      s.check(ERKStepSetRootDirection(s.memory, s.falling.data()), "ERKStepSetRootDirection");
+      s.check(ERKStepSetNoInactiveRootWarn(s.memory), "ERKStepSetNoInactiveRootWarn");
+    }
+  }
+}
+
+// At a located zero of the event functions (the solver returned ROOT_RETURN with y at t):
+// switches the modes and, if any changed, restarts the integrator at (t, y).
+void Integrator::Impl::switch_modes_at(double t_event, double stop_time) {
+  check(cvode() ? CVodeGetRootInfo(memory, falling.data())
+                : ERKStepGetRootInfo(memory, falling.data()),
+        "GetRootInfo");
+  for (int& f : falling) f = f < 0;  // the solver reports a fall as -1
+  if (!events.switch_modes(t_event, N_VGetArrayPointer(y), falling.data())) return;
+  ++events_located;
+  if (cvode()) {
+    // CVodeReInit zeroes the counters (kept here) and keeps the options and root functions;
+    // the stop time is set again.
+    add_counts(before_restart, solver_counts());
+    check(CVodeReInit(memory, t_event, y), "CVodeReInit");
+    // CVODE evaluates a Jacobian on the first step after a (re)start; the one from just
+    // before the switch serves as the Newton matrix (a switch changes only the pairs'
+    // friction terms, and a Newton failure brings a fresh one): about 45 right-hand sides
+    // saved per switch.
+    reuse_jacobian_once = true;
+    if (std::isfinite(stop_time)) check(CVodeSetStopTime(memory, stop_time), "CVodeSetStopTime");
+  } else {
+    // ERKStepReset keeps the counters, the step size and the options.
+    check(ERKStepReset(memory, t_event, y), "ERKStepReset");
+    if (std::isfinite(stop_time) && settings.kind != IntegratorKind::fixed_step)
+      check(ERKStepSetStopTime(memory, stop_time), "ERKStepSetStopTime");
+  }
 }
 
 void Integrator::advance_to(double t_out, Eigen::Ref<Eigen::VectorXd> y_out, double stop_time) {
   Impl& s = *impl_;
   if (!s.memory) throw IntegrationError(s.t, "advance_to before reset");
   // SUNDIALS clears a stop time once reached, so it is set again on every call.
-  if (std::isfinite(stop_time) && s.settings.kind != IntegratorKind::fixed_step) {
+  const bool stops = std::isfinite(stop_time) && s.settings.kind != IntegratorKind::fixed_step;
+  if (stops) {
     s.check(
         s.cvode() ? CVodeSetStopTime(s.memory, stop_time) : ERKStepSetStopTime(s.memory, stop_time),
         "SetStopTime");
@@ -301,13 +401,32 @@ void Integrator::advance_to(double t_out, Eigen::Ref<Eigen::VectorXd> y_out, dou
     std::free(name);  // SUNDIALS allocates the name
     throw IntegrationError(t_reached, message.str());
   };
+  const double stop_or_inf = stops ? stop_time : std::numeric_limits<double>::infinity();
+  if (s.switch_pending && t_out < s.pending_time) {
+    // Still before the switch found past an earlier output: within the step already taken.
+    s.check(
+        s.cvode() ? CVodeGetDky(s.memory, t_out, 0, s.y) : ERKStepGetDky(s.memory, t_out, 0, s.y),
+        "GetDky");
+    s.t = t_out;
+    y_out = Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(s.y), s.size);
+    return;
+  }
+  if (s.switch_pending) {
+    // The switch found past an earlier output: its state from the same interpolant.
+    s.switch_pending = false;
+    s.check(s.cvode() ? CVodeGetDky(s.memory, s.pending_time, 0, s.y)
+                      : ERKStepGetDky(s.memory, s.pending_time, 0, s.y),
+            "GetDky");
+    s.switch_modes_at(s.pending_time, stop_or_inf);
+  }
   if (!s.step_hook) {
-    // A stop time reached exactly at an earlier t_out stays set, and the next call returns
-    // there first (TSTOP_RETURN before t_out): go on.
+    // Goes on after a located mode switch (ROOT_RETURN) and after a stop time reached exactly at
+    // an earlier t_out, which stays set and is returned first (TSTOP_RETURN before t_out).
     do {
       const int flag = s.cvode() ? CVode(s.memory, t_out, s.y, &t_reached, CV_NORMAL)
                                  : ERKStepEvolve(s.memory, t_out, s.y, &t_reached, ARK_NORMAL);
       if (flag < 0) solver_failure(flag);
+      if (s.root_return(flag)) s.switch_modes_at(t_reached, stop_or_inf);
     } while (t_reached < t_out);
   } else {
     // One accepted step at a time, each shown to the hook, until the internal time passes
@@ -317,27 +436,53 @@ void Integrator::advance_to(double t_out, Eigen::Ref<Eigen::VectorXd> y_out, dou
                       : ERKStepGetCurrentTime(s.memory, &t_internal),
             "GetCurrentTime");
     long steps = 0;
+    bool switched_at_t_out = false;
     while (t_internal < t_out) {
       if (++steps > s.settings.max_steps) {
         t_reached = t_internal;
         solver_failure(s.cvode() ? CV_TOO_MUCH_WORK : ARK_TOO_MUCH_WORK);
       }
       const double t_before = t_internal;
-      const int flag = s.cvode() ? CVode(s.memory, t_out, s.y, &t_internal, CV_ONE_STEP)
-                                 : ERKStepEvolve(s.memory, t_out, s.y, &t_internal, ARK_ONE_STEP);
+      double t_returned = t_internal;
+      const int flag = s.cvode() ? CVode(s.memory, t_out, s.y, &t_returned, CV_ONE_STEP)
+                                 : ERKStepEvolve(s.memory, t_out, s.y, &t_returned, ARK_ONE_STEP);
       if (flag < 0) {
-        t_reached = t_internal;
+        t_reached = t_returned;
         solver_failure(flag);
       }
+      if (s.root_return(flag)) {
+        // y is at the located switch, inside the step just taken: the hook sees that state
+        // (the solution up to the switch), then the integration restarts there. Past t_out,
+        // y(t_out) comes first from the step's interpolant and the switch waits for the next call.
+        if (t_returned > t_before) {
+          s.check(s.cvode() ? CVodeGetDky(s.memory, t_returned, 1, s.dydt)
+                            : ERKStepGetDky(s.memory, t_returned, 1, s.dydt),
+                  "GetDky");
+          s.step_hook(t_returned, N_VGetArrayPointer(s.y), N_VGetArrayPointer(s.dydt));
+        }
+        if (t_returned > t_out) {
+          s.switch_pending = true;
+          s.pending_time = t_returned;
+          break;
+        }
+        s.switch_modes_at(t_returned, stop_or_inf);
+        t_internal = t_returned;
+        switched_at_t_out = t_returned >= t_out;
+        continue;
+      }
+      t_internal = t_returned;                 // ONE_STEP: the new internal time
       if (!(t_internal > t_before)) continue;  // a stop time reached before: no new step
       s.check(s.cvode() ? CVodeGetDky(s.memory, t_internal, 1, s.dydt)
                         : ERKStepGetDky(s.memory, t_internal, 1, s.dydt),
               "GetDky");
       s.step_hook(t_internal, N_VGetArrayPointer(s.y), N_VGetArrayPointer(s.dydt));
     }
-    s.check(
-        s.cvode() ? CVodeGetDky(s.memory, t_out, 0, s.y) : ERKStepGetDky(s.memory, t_out, 0, s.y),
-        "GetDky");
+    // y(t_out) from the interpolant; after a restart exactly at t_out, y is already there.
+    if (!switched_at_t_out) {
+      s.check(
+          s.cvode() ? CVodeGetDky(s.memory, t_out, 0, s.y) : ERKStepGetDky(s.memory, t_out, 0, s.y),
+          "GetDky");
+    }
     t_reached = t_out;
   }
   s.t = t_reached;
@@ -379,28 +524,37 @@ Eigen::VectorXd Integrator::weighted_local_errors() const {
   return out;
 }
 
+IntegratorStats Integrator::Impl::solver_counts() const {
+  IntegratorStats out;
+  long value = 0;
+  if (cvode()) {
+    CVodeGetNumSteps(memory, &value), out.steps = value;
+    CVodeGetNumRhsEvals(memory, &value), out.rhs_evaluations = value;
+    CVodeGetNumJacEvals(memory, &value), out.jacobian_evaluations = value;
+    CVodeGetNumErrTestFails(memory, &value), out.error_test_failures = value;
+    // The Jacobian's own evaluations (CVODE's difference quotients; the caller's are counted
+    // in jacobian_rhs_evaluations).
+    CVodeGetNumLinRhsEvals(memory, &value), out.rhs_evaluations += value;
+    CVodeGetNumLinSolvSetups(memory, &value), out.linear_setups = value;
+    CVodeGetNumNonlinSolvIters(memory, &value), out.nonlinear_iterations = value;
+    CVodeGetNumNonlinSolvConvFails(memory, &value), out.nonlinear_failures = value;
+    if (events.count > 0) CVodeGetNumGEvals(memory, &value), out.event_evaluations = value;
+  } else {
+    ERKStepGetNumSteps(memory, &value), out.steps = value;
+    ERKStepGetNumRhsEvals(memory, &value), out.rhs_evaluations = value;
+    ERKStepGetNumErrTestFails(memory, &value), out.error_test_failures = value;
+    if (events.count > 0) ERKStepGetNumGEvals(memory, &value), out.event_evaluations = value;
+  }
+  return out;
+}
+
 IntegratorStats Integrator::stats() const {
   const Impl& s = *impl_;
-  IntegratorStats out;
-  if (!s.memory) return out;
-  long value = 0;
-  if (s.cvode()) {
-    CVodeGetNumSteps(s.memory, &value), out.steps = value;
-    CVodeGetNumRhsEvals(s.memory, &value), out.rhs_evaluations = value;
-    CVodeGetNumJacEvals(s.memory, &value), out.jacobian_evaluations = value;
-    CVodeGetNumErrTestFails(s.memory, &value), out.error_test_failures = value;
-    // The Jacobian's own evaluations (CVODE's difference quotients, or the caller's).
-    CVodeGetNumLinRhsEvals(s.memory, &value), out.rhs_evaluations += value;
-    out.rhs_evaluations += s.jacobian_rhs_evaluations;
-    CVodeGetNumLinSolvSetups(s.memory, &value), out.linear_setups = value;
-    CVodeGetNumNonlinSolvIters(s.memory, &value), out.nonlinear_iterations = value;
-    CVodeGetNumNonlinSolvConvFails(s.memory, &value), out.nonlinear_failures = value;
-  } else {
-    long explicit_evals = 0;
-    ERKStepGetNumSteps(s.memory, &value), out.steps = value;
-    ERKStepGetNumRhsEvals(s.memory, &explicit_evals), out.rhs_evaluations = explicit_evals;
-    ERKStepGetNumErrTestFails(s.memory, &value), out.error_test_failures = value;
-  }
+  if (!s.memory) return {};
+  IntegratorStats out = s.before_restart;
+  add_counts(out, s.solver_counts());
+  out.rhs_evaluations += s.jacobian_rhs_evaluations;
+  out.events = s.events_located;
   return out;
 }
 

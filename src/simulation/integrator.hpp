@@ -83,8 +83,21 @@ struct JacobianSupport {
   std::vector<std::pair<int, int>> kinematic_pairs;
 };
 
+// Events of a right-hand side with discrete modes (friction that sticks or slides): functions
+// g(t, y), continuous within a mode, whose fall through 0 switches a mode. The integrators
+// locate each such zero (SUNDIALS' root finding; rises are not reported), call `switch_modes`
+// there, and restart at that state if it changed any mode: no step straddles a switch.
+struct EventSupport {
+  int count = 0;
+  std::function<void(double t, const double* y, double* g)> evaluate;
+  // Which g fell through 0 at (t, y) (falling[i] != 0). Returns whether any mode changed.
+  std::function<bool(double t, const double* y, const int* falling)> switch_modes;
+};
+
 struct IntegratorStats {
   long steps = 0, rhs_evaluations = 0, jacobian_evaluations = 0, error_test_failures = 0;
+  long events = 0;                // mode switches located (each a restart)
+  long event_evaluations = 0;     // evaluations of the event functions
   long linear_setups = 0;         // Newton-matrix factorizations (cvode_bdf)
   long nonlinear_iterations = 0;  // Newton iterations (cvode_bdf)
   long nonlinear_failures = 0;    // Newton convergence failures (cvode_bdf)
@@ -101,6 +114,9 @@ class Integrator {
 
   // Takes effect at the next reset (cvode_bdf only; see JacobianMethod, LinearSolverKind).
   void set_jacobian(JacobianSupport jacobian);
+  // Takes effect at the next reset (every kind; the fixed-step integrator too restarts at the
+  // located time, its grid then continuing from there).
+  void set_events(EventSupport events);
 
   void reset(double t0, const Eigen::Ref<const Eigen::VectorXd>& y0);
   // Called after every accepted internal step with its time t, y(t) and dy/dt there as the

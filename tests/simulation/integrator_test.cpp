@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "model/load_model.hpp"
 #include "multibody/kinematics.hpp"
@@ -262,6 +263,95 @@ TEST(Integrator, StopTimeIsNeverPassedAndIntegrationGoesOn) {
         EXPECT_NEAR(y[0], exact(t), 100 * settings.rtol * exact(t)) << "t = " << t;
       }
     }
+  }
+}
+
+// Located mode switches: y' = +1 (mode up) or -1 (mode down) with the event function 1 - y
+// going up and y + 1 going down, a triangle wave between -1 and 1 from y(0) = 0 (period 4).
+// Each switch must be located and the integration restarted there: the exact solution is
+// piecewise linear, so only the located times' error (the root finder's ~100 ulp of t) and
+// rounding remain. Outputs every 0.25 s fall before, on and after switches, so that with the
+// step hook a switch found past an output waits for the next call. Counts go on across the
+// restarts.
+TEST(Integrator, LocatesModeSwitchesAndRestartsThere) {
+  for (const IntegratorKind kind :
+       {IntegratorKind::cvode_bdf, IntegratorKind::arkode_erk, IntegratorKind::fixed_step}) {
+    for (const bool hook : {false, true}) {
+      SCOPED_TRACE(testing::Message() << to_string(kind) << (hook ? ", step hook" : ""));
+      bool up = true;
+      IntegratorSettings settings;
+      settings.kind = kind;
+      settings.rtol = 1e-10;
+      settings.atol = 1e-12;
+      settings.fixed_step = 0.01;
+      Integrator integrator(
+          1, [&up](double, const double*, double* ydot) { ydot[0] = up ? 1.0 : -1.0; }, settings);
+      EventSupport events;
+      events.count = 1;
+      events.evaluate = [&up](double, const double* y, double* g) {
+        g[0] = up ? 1 - y[0] : y[0] + 1;
+      };
+      std::vector<double> switch_times;
+      events.switch_modes = [&](double t, const double*, const int* falling) {
+        if (!falling[0]) return false;
+        up = !up;
+        switch_times.push_back(t);
+        return true;
+      };
+      integrator.set_events(events);
+      double last_hook_time = 0;
+      if (hook) {
+        integrator.set_step_hook([&](double t, const double*, const double*) {
+          EXPECT_GT(t, last_hook_time);  // the history only moves forward
+          last_hook_time = t;
+        });
+      }
+      integrator.reset(0, Eigen::VectorXd::Zero(1));
+      const auto exact = [](double t) {
+        const double phase = std::fmod(t + 1, 4.0);  // 0 at y = -1 going up
+        return phase < 2 ? phase - 1 : 3 - phase;
+      };
+      Eigen::VectorXd y(1);
+      for (int k = 1; k <= 40; ++k) {
+        const double t = 0.25 * k;
+        ASSERT_NO_THROW(integrator.advance_to(t, y)) << "t = " << t;
+        EXPECT_NEAR(y[0], exact(t), 1e-9) << "t = " << t;
+      }
+      ASSERT_EQ(switch_times.size(), 5u);
+      for (size_t i = 0; i < switch_times.size(); ++i)
+        EXPECT_NEAR(switch_times[i], 1.0 + 2.0 * static_cast<double>(i), 1e-10);
+      const IntegratorStats stats = integrator.stats();
+      EXPECT_EQ(stats.events, 5);
+      EXPECT_GT(stats.event_evaluations, 0);
+      // More steps than the last stretch alone would take: the counters were not zeroed by the
+      // restarts (the fixed step takes 100 a second).
+      if (kind == IntegratorKind::fixed_step) {
+        EXPECT_GE(stats.steps, 1000);
+      }
+      EXPECT_GT(stats.steps, 5);
+    }
+  }
+}
+
+// Only falls through 0 switch: an event function that starts at 0 and rises reports nothing.
+TEST(Integrator, RisingEventFunctionsDoNotSwitch) {
+  for (const IntegratorKind kind : {IntegratorKind::cvode_bdf, IntegratorKind::arkode_erk}) {
+    SCOPED_TRACE(to_string(kind));
+    IntegratorSettings settings;
+    settings.kind = kind;
+    Integrator integrator(
+        1, [](double, const double*, double* ydot) { ydot[0] = 1; }, settings);
+    EventSupport events;
+    events.count = 1;
+    events.evaluate = [](double, const double* y, double* g) { g[0] = y[0]; };
+    int calls = 0;
+    events.switch_modes = [&calls](double, const double*, const int*) { return ++calls > 0; };
+    integrator.set_events(events);
+    integrator.reset(0, Eigen::VectorXd::Zero(1));
+    Eigen::VectorXd y(1);
+    integrator.advance_to(1.0, y);
+    EXPECT_EQ(calls, 0);
+    EXPECT_NEAR(y[0], 1.0, 1e-9);
   }
 }
 
