@@ -1131,7 +1131,7 @@ PYBIND11_MODULE(_allmin, m) {
             return d;
           },
           "per contact pair at the current state: world force on the body (n, 3) [N], normal "
-          "force [N], penetration [m], sliding")
+          "force [N], penetration [m], sliding (the friction mode, switched at located events)")
       .def_property_readonly("stats", [](const Simulation& sim) {
         const allmin::IntegratorStats st = sim.stats();
         py::dict d;
@@ -1139,6 +1139,8 @@ PYBIND11_MODULE(_allmin, m) {
         d["rhs_evaluations"] = st.rhs_evaluations;
         d["jacobian_evaluations"] = st.jacobian_evaluations;
         d["error_test_failures"] = st.error_test_failures;
+        d["nonlinear_failures"] = st.nonlinear_failures;
+        d["events"] = st.events;
         return d;
       });
 }

@@ -25,7 +25,9 @@ int run_simulate(const SimulateOptions& options) {
             << loaded.scenario.model_file << ")\n"
             << "  simulated " << s.simulated_time << " s in " << s.wall_time
             << " s wall: " << s.real_time_factor << "x real time; " << s.steps << " steps, "
-            << s.rhs_evaluations << " right-hand sides\n"
+            << s.rhs_evaluations << " right-hand sides";
+  if (s.friction_switches > 0) std::cout << "; " << s.friction_switches << " stick-slip switches";
+  std::cout << "\n"
             << "  peak muscle force " << s.peak_muscle_force << " N (" << s.peak_muscle << ")\n";
   if (!s.peak_contact.empty()) {
     std::cout << "  peak contact force " << s.peak_contact_force << " N (" << s.peak_contact

@@ -11,11 +11,12 @@
 namespace allmin {
 
 ContactData::ContactData(const ContactModel& contacts)
-    : force(contacts.pairs.size(), Vec3::Zero()),
+    : sliding(contacts.pairs.size(), 0),
+      force(contacts.pairs.size(), Vec3::Zero()),
       normal_force(contacts.pairs.size(), 0.0),
       penetration(contacts.pairs.size(), 0.0),
-      sliding(contacts.pairs.size(), 0),
-      point(contacts.pairs.size(), Vec3::Zero()) {}
+      point(contacts.pairs.size(), Vec3::Zero()),
+      switch_margin(contacts.pairs.size(), 0.0) {}
 
 namespace {
 
@@ -149,25 +150,28 @@ void contact_forces(const Model& model, const ContactModel& contacts, Data& data
     const Vec3 v_t = v - n.dot(v) * n;
     const Vec3 s = (p - a) - n.dot(p - a) * n;  // tangential stretch
     const double relax = law.tangential_stiffness / law.tangential_damping;
+    const bool sliding = out.sliding[i] != 0;
     out.penetration[i] = depth;
     out.point[i] = p;
-    out.sliding[i] = 0;
+    const double depth_rate = -n.dot(v);
+    const double F_n = depth <= 0 ? 0.0
+                                  : std::max(0.0, law.stiffness * std::pow(depth, law.exponent) *
+                                                      (1 + law.dissipation * depth_rate));
+    const Vec3 spring = -law.tangential_stiffness * s - law.tangential_damping * v_t;
+    const double spring_norm = spring.norm();
+    out.switch_margin[i] =
+        sliding ? spring_norm - law.mu_kinetic * F_n : law.mu_static * F_n - spring_norm;
     if (depth <= 0) {
       out.force[i].setZero();
       out.normal_force[i] = 0;
       a_rate = frame.R.transpose() * (v_t + relax * s);  // follow the contact point
       continue;
     }
-    const double depth_rate = -n.dot(v);
-    const double F_n = std::max(
-        0.0, law.stiffness * std::pow(depth, law.exponent) * (1 + law.dissipation * depth_rate));
-    const Vec3 spring = -law.tangential_stiffness * s - law.tangential_damping * v_t;
-    const double spring_norm = spring.norm();
     Vec3 friction = spring;
     a_rate.setZero();
-    if (spring_norm > law.mu_static * F_n) {
-      // Sliding: kinetic friction along the spring force; drag the anchor towards the stretch
-      // that carries it.
+    if (sliding) {
+      // Kinetic friction along the spring force; drag the anchor towards the stretch that
+      // carries it.
       friction =
           spring_norm > 0 ? Vec3(spring * (law.mu_kinetic * F_n / spring_norm)) : Vec3::Zero();
       const double s_norm = s.norm();
@@ -175,7 +179,6 @@ void contact_forces(const Model& model, const ContactModel& contacts, Data& data
           s_norm > 0 ? Vec3(s * (law.mu_kinetic * F_n / (law.tangential_stiffness * s_norm)))
                      : Vec3::Zero();
       a_rate = frame.R.transpose() * (v_t + relax * (s - s_kinetic));
-      out.sliding[i] = 1;
     }
     const Vec3 force = F_n * n + friction;
     out.force[i] = force;
@@ -184,6 +187,22 @@ void contact_forces(const Model& model, const ContactModel& contacts, Data& data
                 data.body_pose[sphere.body].R.transpose() * (p - data.body_pose[sphere.body].p),
                 force, Frame::world);
   }
+}
+
+bool set_friction_modes_from_forces(const ContactModel& contacts, ContactData& out) {
+  bool changed = false;
+  for (size_t i = 0; i < contacts.pairs.size(); ++i) {
+    const ContactLaw& law = contacts.pairs[i].law;
+    const double F_n = out.normal_force[i];
+    const double spring_norm = out.sliding[i] ? out.switch_margin[i] + law.mu_kinetic * F_n
+                                              : law.mu_static * F_n - out.switch_margin[i];
+    // At |f| = mu_s F_n exactly (a frictionless pair at rest) the margin would start at 0,
+    // where the root finder cannot see it fall: sliding.
+    const char sliding = out.penetration[i] <= 0 || spring_norm >= law.mu_static * F_n;
+    changed |= sliding != out.sliding[i];
+    out.sliding[i] = sliding;
+  }
+  return changed;
 }
 
 }  // namespace allmin

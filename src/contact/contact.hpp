@@ -10,11 +10,22 @@
 // Friction, an anchored tangential spring-damper with stick-slip. Each contact has an anchor
 // point a on the plane (3 states, in the plane's frame), the tangential stretch is s = P(p - a) (P
 // the projection onto the plane, p the body's deepest point) and the spring-damper force is f =
-// -k_t s - d_t v_t. While |f| <= mu_s F_n the contact sticks (da/dt = 0). Beyond that it slides:
-// the friction force is mu_k F_n along f, and the anchor is dragged along the plane, da/dt = v_t +
-// (k_t / d_t)(s - s_k), towards the stretch s_k = s mu_k F_n / (k_t |s|) at which the spring
-// carries the kinetic force. Out of contact the anchor follows p (da/dt = dp/dt + (k_t / d_t)(p -
-// a)), so that a touch-down starts unstretched.
+// -k_t s - d_t v_t. A sticking contact carries f (da/dt = 0). A sliding one carries mu_k F_n
+// along f, and its anchor is dragged along the plane, da/dt = v_t + (k_t / d_t)(s - s_k),
+// towards the stretch s_k = s mu_k F_n / (k_t |s|) at which the spring carries the kinetic
+// force. Out of contact the anchor follows p (da/dt = dp/dt + (k_t / d_t)(p - a)), so that a
+// touch-down starts unstretched.
+//
+// The mode (ContactData::sliding) is a discrete state held between switching events, with
+// hysteresis: a sticking contact starts to slide where |f| rises through mu_s F_n, a sliding
+// one sticks again where |f| falls through mu_k F_n (its slip has stopped: then |f| = mu_k F_n
+// is the force it carried, so re-sticking is continuous). ContactData::switch_margin is the
+// event function, positive until the switch; the simulation locates its zeros (the
+// integrators' root finding) and restarts there. A law without this memory (slide exactly
+// while |f| > mu_s F_n) drops the force by (mu_s - mu_k) F_n on entering the slide and, the
+// spring relaxing, sticks again at once: it chatters on |f| = mu_s F_n with steps of 1e-10 s.
+// Out of contact a pair is sliding (it carries nothing, and a touch-down then starts with
+// mu_k F_n, which grows from 0).
 #pragma once
 
 #include <string>
@@ -74,22 +85,31 @@ struct ContactModel {
 // be positive, got -0.01").
 void validate_contacts(const Model& model, ContactModel& contacts);
 
-// Per pair, for output (filled by contact_forces).
+// Per pair: the friction mode (an input, held between events), and the results of
+// contact_forces.
 struct ContactData {
+  std::vector<char> sliding;         // the friction mode: 1 sliding (mu_k F_n), 0 sticking
   std::vector<Vec3> force;           // world force on the body at its contact point [N]
   std::vector<double> normal_force;  // F_n [N]
   std::vector<double> penetration;   // d [m] (< 0: apart)
-  std::vector<char> sliding;         // friction at its kinetic limit
   std::vector<Vec3> point;           // the contact point (deepest point of the body), world
+  // Sticking: mu_s F_n - |f|; sliding: |f| - mu_k F_n [N]. The mode switches where it falls
+  // through 0 (continuous in the state within a mode).
+  std::vector<double> switch_margin;
   explicit ContactData(const ContactModel& contacts);
 };
 
 // Contact forces of every pair on the current kinematics (kinematics_position and
-// kinematics_velocity; data.root_* for vehicle planes), added to data.body_applied_wrench;
-// writes the anchors' rates.
+// kinematics_velocity; data.root_* for vehicle planes) in the modes out.sliding, added to
+// data.body_applied_wrench; writes the anchors' rates and the switch margins.
 // anchors and anchor_rates have contacts.nstate() entries.
 void contact_forces(const Model& model, const ContactModel& contacts, Data& data, ContactData& out,
                     const double* anchors, double* anchor_rates);
+
+// The modes a law without memory gives at the last contact_forces: sliding out of contact and
+// where |f| >= mu_s F_n (a start, or a restart from a given state). Returns whether any
+// changed; then evaluate again.
+bool set_friction_modes_from_forces(const ContactModel& contacts, ContactData& out);
 
 // Anchors (in the plane's frame) at the current contact points: a start without tangential
 // stretch.

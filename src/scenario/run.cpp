@@ -356,6 +356,7 @@ RunSummary run_scenario(const Model& model, const Scenario& scenario, const std:
   const IntegratorStats stats = sim.stats();
   summary.steps = stats.steps;
   summary.rhs_evaluations = stats.rhs_evaluations;
+  summary.friction_switches = stats.events;
   if (!files) return summary;
   csv.close();
   if (scenario.write_paths) paths_csv.close();
@@ -373,6 +374,7 @@ RunSummary run_scenario(const Model& model, const Scenario& scenario, const std:
   j["real_time_factor"] = summary.real_time_factor;
   j["steps"] = summary.steps;
   j["rhs_evaluations"] = summary.rhs_evaluations;
+  if (npair > 0) j["friction_switches"] = summary.friction_switches;
   j["rows"] = summary.rows;
   j["peak_muscle_force"] = {{"muscle", summary.peak_muscle}, {"force", summary.peak_muscle_force}};
   if (npair > 0) {

@@ -40,6 +40,7 @@ struct PointExcursion {
 struct RunSummary {
   double simulated_time = 0, wall_time = 0, real_time_factor = 0;
   long steps = 0, rhs_evaluations = 0, rows = 0;
+  long friction_switches = 0;  // located stick-slip events (contact/contact.hpp)
   double peak_muscle_force = 0;
   std::string peak_muscle;
   double peak_contact_force = 0;  // largest normal force of any pair [N]

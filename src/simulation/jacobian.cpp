@@ -137,6 +137,7 @@ int StructuredJacobian::evaluate(Data& data, const RhsFunction& rhs,
     for (int i = 0; i < pairs; ++i) contact_force0_[i] = options_.contact_data->force[i];
     anchor_rates0_ = f0_.segment(layout_.contact, 3 * pairs);
     applied_wrench0_ = data.body_applied_wrench;
+    contact_scratch_.sliding = options_.contact_data->sliding;  // the modes of the step
     for (int axis = 0; axis < 3; ++axis) {
       anchors_ = Eigen::Map<const Eigen::VectorXd>(anchors0, 3 * pairs);
       for (int i = 0; i < pairs; ++i) {

@@ -1,6 +1,7 @@
 #include "simulation/rhs.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 
 #include "contact/contact.hpp"
 #include "controllers/controller.hpp"
@@ -102,6 +103,19 @@ void evaluate_rhs(const Model& model, Data& data, const RhsOptions& options, dou
 void evaluate_rhs_same_positions(const Model& model, Data& data, const RhsOptions& options,
                                  double t, const double* y, double* ydot) {
   evaluate_stages(model, data, options, t, y, ydot, false);
+}
+
+void evaluate_friction_switch_margins(const Model& model, Data& data, const RhsOptions& options,
+                                      double t, const double* y, double* anchor_rates, double* g) {
+  const StateLayout layout = state_layout(model, options);
+  if (options.root_motion) options.root_motion->apply(t, data);
+  kinematics_position(model, data, ConstMap(y + layout.q, model.nq));
+  kinematics_velocity(model, data, ConstMap(y + layout.qd, model.nv));
+  data.body_applied_wrench = data.body_external_wrench;  // contact_forces adds to it
+  contact_forces(model, *options.contacts, data, *options.contact_data, y + layout.contact,
+                 anchor_rates);
+  const std::vector<double>& margin = options.contact_data->switch_margin;
+  std::copy(margin.begin(), margin.end(), g);
 }
 
 }  // namespace allmin

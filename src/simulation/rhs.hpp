@@ -54,4 +54,10 @@ void evaluate_rhs(const Model& model, Data& data, const RhsOptions& options, dou
 void evaluate_rhs_same_positions(const Model& model, Data& data, const RhsOptions& options,
                                  double t, const double* y, double* ydot);
 
+// The contact pairs' friction switch margins at (t, y) (ContactData::switch_margin, copied to
+// g): the root motion, kinematics and contact stages only, for the integrators' event location
+// (about a tenth of a right-hand side). anchor_rates: scratch of options.contacts->nstate().
+void evaluate_friction_switch_margins(const Model& model, Data& data, const RhsOptions& options,
+                                      double t, const double* y, double* anchor_rates, double* g);
+
 }  // namespace allmin

@@ -44,7 +44,8 @@ Simulation::Simulation(const Model& model, const IntegratorSettings& settings,
       open_loop_(Eigen::VectorXd::Zero(model.nmuscle())),
       y_(Eigen::VectorXd::Zero(layout_.size)),
       hook_ydot_(layout_.size),
-      scratch_(layout_.size) {
+      scratch_(layout_.size),
+      event_anchor_rates_(contacts_.nstate()) {
   // The Newton matrix from the model's structure (jacobian.hpp, block_schur_solver.hpp).
   JacobianSupport support;
   support.local_blocks = jacobian_.local_blocks();
@@ -60,6 +61,25 @@ Simulation::Simulation(const Model& model, const IntegratorSettings& settings,
         [this](double tt, const double* yy, double* ydot) { evaluate(tt, yy, ydot, true, true); });
   };
   integrator_.set_jacobian(std::move(support));
+  if (options_.contacts) integrator_.set_events(friction_events());
+}
+
+EventSupport Simulation::friction_events() {
+  EventSupport events;
+  events.count = static_cast<int>(contacts_.pairs.size());
+  events.evaluate = [this](double t, const double* y, double* g) {
+    evaluate_friction_switch_margins(model_, data_, options_, t, y, event_anchor_rates_.data(), g);
+  };
+  events.switch_modes = [this](double, const double*, const int* falling) {
+    bool changed = false;
+    for (size_t i = 0; i < contacts_.pairs.size(); ++i) {
+      if (!falling[i]) continue;
+      contact_data_.sliding[i] = !contact_data_.sliding[i];
+      changed = true;
+    }
+    return changed;
+  };
+  return events;
 }
 
 void Simulation::evaluate(double t, const double* y, double* ydot, bool with_controllers,
@@ -93,7 +113,7 @@ void Simulation::add_controller(std::shared_ptr<Controller> controller) {
   if (limit > 0 && (max_step == 0 || limit < max_step)) max_step = limit;
   integrator_.set_max_step(max_step);
   install_step_hook();
-  if (started_) reset(time_, y_);
+  if (started_) restart(time_, y_, true);
 }
 
 void Simulation::set_step_observer(StepObserver observer) {
@@ -148,6 +168,11 @@ Eigen::VectorXd Simulation::rest_state(const Eigen::Ref<const Eigen::VectorXd>& 
 }
 
 void Simulation::reset(double t0, const Eigen::Ref<const Eigen::VectorXd>& y0) {
+  restart(t0, y0, false);
+}
+
+void Simulation::restart(double t0, const Eigen::Ref<const Eigen::VectorXd>& y0,
+                         bool keep_friction_modes) {
   if (y0.size() != layout_.size) {
     throw std::invalid_argument("reset: the state has " + std::to_string(y0.size()) +
                                 " entries, the model needs " + std::to_string(layout_.size));
@@ -160,6 +185,12 @@ void Simulation::reset(double t0, const Eigen::Ref<const Eigen::VectorXd>& y0) {
   }
   y_ = y0;
   time_ = t0;
+  if (options_.contacts && !keep_friction_modes) {
+    // The modes from the forces at y0, first evaluated as if every pair stuck.
+    std::fill(contact_data_.sliding.begin(), contact_data_.sliding.end(), 0);
+    evaluate(t0, y_.data(), scratch_.data(), false);
+    set_friction_modes_from_forces(contacts_, contact_data_);
+  }
   integrator_.reset(t0, y_);
   history_evaluations_ = 0;
   started_ = true;

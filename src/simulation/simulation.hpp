@@ -33,8 +33,9 @@ class Simulation {
                              std::vector<EquilibriumStatus>* statuses = nullptr) const;
 
   // Starts (or restarts) the integration from y0 at t0 (data() and contact_data() then hold
-  // the stages' results at y0). Throws std::invalid_argument on a wrong size or non-finite
-  // entry.
+  // the stages' results at y0). Each contact pair's friction mode is set from y0 alone: sliding
+  // out of contact and where the spring-damper force reaches mu_s F_n, else sticking
+  // (contact/contact.hpp). Throws std::invalid_argument on a wrong size or non-finite entry.
   void reset(double t0, const Eigen::Ref<const Eigen::VectorXd>& y0);
   // Advances by dt > 0 (or to t > time()) and returns the state there; data() and
   // contact_data() then hold the stages' results at that state. Throws IntegrationError
@@ -83,6 +84,11 @@ class Simulation {
 
  private:
   void install_step_hook();
+  // reset(), keeping the friction modes if `keep_friction_modes` (a restart from the current
+  // state, e.g. after adding a controller).
+  void restart(double t0, const Eigen::Ref<const Eigen::VectorXd>& y0, bool keep_friction_modes);
+  // The friction modes' switching events for the integrator (contact pairs only).
+  EventSupport friction_events();
 
   const Model& model_;
   ContactModel contacts_;
@@ -98,7 +104,8 @@ class Simulation {
   double user_max_step_ = 0;      // the settings' max_step, before the delays limit it
   long history_evaluations_ = 0;  // right-hand sides of the step hook since reset()
   Eigen::VectorXd open_loop_, y_, hook_ydot_, scratch_;
-  std::vector<double> breakpoints_;  // sorted, unique, > 0
+  Eigen::VectorXd event_anchor_rates_;  // scratch of the event functions
+  std::vector<double> breakpoints_;     // sorted, unique, > 0
   double time_ = 0;
   bool started_ = false;
 

@@ -139,6 +139,41 @@ def test_contacts_from_python(model):
         assert not c["sliding"][i]
 
 
+def test_friction_switches_are_located_events(model):
+    # Heels at rest on the floor stick (|f| = 0 < mu_s F_n). On a frictionless floor
+    # (mu_s = mu_k = 0, |f| = mu_s F_n = 0) they slide from the start and carry no tangential
+    # force. With mu_s = 0.05 the legs swinging down under gravity load the heels' springs
+    # past mu_s F_n: they switch modes at located events, and in either mode carry what it
+    # allows (sliding exactly mu_k F_n, sticking at most mu_s F_n).
+    sim = allmin.Simulation(model, contacts=_foot_contacts(model))
+    sim.reset(sim.rest_state())
+    assert not any(sim.contact["sliding"])
+    sim = allmin.Simulation(model, contacts=_foot_contacts(model, mu_static=0.0,
+                                                            mu_kinetic=0.0))
+    sim.reset(sim.rest_state())
+    assert all(sim.contact["sliding"])
+    sim.step(0.05)
+    c = sim.contact
+    assert sim.stats["events"] == 0
+    for i in range(2):
+        assert c["sliding"][i]
+        assert c["normal_force"][i] > 0
+        assert c["force"][i][:2] == pytest.approx([0.0, 0.0], abs=1e-12)
+    sim = allmin.Simulation(model, contacts=_foot_contacts(model, mu_static=0.05,
+                                                            mu_kinetic=0.04))
+    sim.reset(sim.rest_state())
+    for _ in range(10):
+        sim.step(0.005)
+        c = sim.contact
+        for i in range(2):
+            tangential = np.linalg.norm(c["force"][i][:2])
+            if c["sliding"][i]:
+                assert tangential == pytest.approx(0.04 * c["normal_force"][i], rel=1e-9)
+            else:
+                assert tangential <= 0.05 * c["normal_force"][i] * (1 + 1e-9)
+    assert sim.stats["events"] >= 1
+
+
 def test_ellipsoid_contacts_from_python(model):
     # Semi-axes 5, 2 and 3 cm, rolled 90 deg about x: the 2 cm axis is vertical, so a centre
     # 2 cm - 2 mm above the sole presses the ellipsoid 2 mm into the floor.

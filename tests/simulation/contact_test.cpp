@@ -261,5 +261,69 @@ TEST(Contact, BrakingVehicleEqualsTiltedGravity) {
   EXPECT_GT(max_difference(braked, unbraked), 1e-3);  // braking matters
 }
 
+// Stick-slip with hysteresis: the block pushed along the floor at v0 slides (its spring-damper
+// force d_t v0 = 100 N per sphere is far beyond mu_s F_n = 4.4 N), decelerates at mu_k g and
+// sticks again as it stops. Each sphere switches exactly once (slide to stick, located where
+// |f| falls through mu_k F_n); while sliding each carries exactly mu_k F_n, once stuck at most
+// mu_s F_n. A law without memory would instead flip back and forth near the stop, where
+// d_t |v| < (mu_s - mu_k) F_n.
+TEST(Contact, SlidingBlockSticksOnceAsItStops) {
+  ContactLaw law;  // mu_s 0.9, mu_k 0.8, k_t 2e4 N/m, d_t 200 N s/m
+  law.dissipation = 3;
+  const Model model = block_model(0);
+  IntegratorSettings s;
+  s.rtol = 1e-8;
+  s.atol = 1e-10;
+  Simulation sim(model, s, {}, floor_contacts(law));
+  VecX y0 = resting_state(sim, weight_penetration(law, kG));
+  const double v0 = 0.5;
+  y0[model.nq] = v0;  // the root's linear velocity along x (root frame = world at identity)
+  sim.reset(0, y0);
+  std::vector<int> switches(4, 0);
+  std::vector<char> mode = sim.contact_data().sliding;
+  for (size_t i = 0; i < 4; ++i) EXPECT_TRUE(mode[i]) << "pair " << i;
+  std::vector<double> stuck_at(4, -1);  // the first output at which each pair sticks
+  long sliding_rows = 0;
+  const double x0 = y0[0];
+  for (int k = 1; k <= 3000; ++k) {
+    sim.advance_to(1e-4 * k);
+    const ContactData& c = sim.contact_data();
+    for (size_t i = 0; i < 4; ++i) {
+      if (c.sliding[i] != mode[i]) ++switches[i], mode[i] = c.sliding[i];
+      if (!c.sliding[i] && stuck_at[i] < 0) stuck_at[i] = sim.time();
+      const double tangential = (c.force[i] - c.normal_force[i] * Vec3::UnitZ()).norm();
+      if (c.sliding[i]) {
+        ++sliding_rows;
+        EXPECT_NEAR(tangential, law.mu_kinetic * c.normal_force[i], 1e-9 * c.normal_force[i]);
+      } else {
+        EXPECT_LE(tangential, law.mu_static * c.normal_force[i] * (1 + 1e-9));
+      }
+    }
+  }
+  // Located switches, each restarting the integrator: at most one per pair (pairs that stop
+  // at the same instant share one).
+  EXPECT_GE(sim.stats().events, 1);
+  EXPECT_LE(sim.stats().events, 4);
+  const double t_stop = v0 / (law.mu_kinetic * kG);  // 63.7 ms
+  for (size_t i = 0; i < 4; ++i) {
+    EXPECT_EQ(switches[i], 1) << "pair " << i;
+    EXPECT_FALSE(sim.contact_data().sliding[i]) << "pair " << i;
+    // The slide decelerates at mu_k g (friction exactly mu_k F_n, the normal forces summing to
+    // m g): it ends at t_stop, seen on the 0.1 ms output grid. The heave and pitch the friction
+    // torque excites shift the normal-force sum while they last (c = 3 s/m damps them within
+    // ~10 ms): 0.5 ms allows for that, and is 1/8 of what a 6 % error in mu_k g would shift.
+    EXPECT_NEAR(stuck_at[i], t_stop, 5e-4) << "pair " << i;
+  }
+  EXPECT_GT(sliding_rows, 4 * 600);
+  const double distance = v0 * v0 / (2 * law.mu_kinetic * kG);
+  const double s_k = law.mu_kinetic * kMass * kG / 4 / law.tangential_stiffness;
+  // At rest: the slide's distance v0^2 / (2 mu_k g) = 15.9 mm, less the stretch s_k = mu_k F_n /
+  // k_t = 0.2 mm the springs hold at the stop and give back as they relax (critically damped:
+  // 4 d_t = 2 sqrt(4 k_t m)), the pitch coupling adding a fraction of it.
+  const double dx = sim.state()[0] - x0;
+  EXPECT_GT(dx, distance - 2 * s_k);
+  EXPECT_LT(dx, distance - 0.5 * s_k);
+}
+
 }  // namespace
 }  // namespace allmin

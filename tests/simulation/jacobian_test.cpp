@@ -363,63 +363,70 @@ TEST(StructuredJacobian, MatchesDifferenceQuotients) {
     ContactData contact_data(c.contacts);
     if (!c.contacts.pairs.empty())
       options.contacts = &c.contacts, options.contact_data = &contact_data;
-    const StateLayout layout = state_layout(c.model, options);
-    const int n = layout.size;
-    Data data(c.model);
-    data.muscle_excitation.setConstant(0.4);
-    const RhsFunction rhs = [&](double t, const double* y, double* ydot) {
-      evaluate_rhs(c.model, data, options, t, y, ydot);
-    };
-    StructuredJacobian structured(c.model, options);
-    Eigen::MatrixXd J(n, n);
-    EXPECT_EQ(structured.evaluate(data, rhs, {}, c.t, c.y.data(), J.data()),
-              1 + c.model.nq + c.model.nv);
-    if (!c.contacts.pairs.empty()) {
-      // The case must exercise contact forces.
-      evaluate_rhs(c.model, data, options, c.t, c.y.data(), VecX(n).data());
-      int touching = 0;
-      for (double f : contact_data.normal_force) touching += f > 0;
-      EXPECT_GE(touching, 4);
-    }
-    VecX f0(n), fp(n), fm(n), y = c.y;
-    rhs(c.t, y.data(), f0.data());
-    std::vector<int> group(n, -1);
-    const auto blocks = structured.local_blocks();
-    for (size_t b = 0; b < blocks.size(); ++b) {
-      for (int i : blocks[b]) group[i] = static_cast<int>(b);
-    }
-    double worst_ratio = 0;
-    for (int j = 0; j < n; ++j) {
-      const double scale = std::max(std::abs(c.y[j]), 1e-2);
-      const double hc = std::cbrt(std::numeric_limits<double>::epsilon()) * scale;
-      const double hf = structured.difference_step(j, c.y[j]);
-      y[j] = c.y[j] + hc;
-      rhs(c.t, y.data(), fp.data());
-      y[j] = c.y[j] - hc;
-      rhs(c.t, y.data(), fm.data());
-      const VecX central = (fp - fm) / (2 * hc);
-      y[j] = c.y[j] + hf;
-      rhs(c.t, y.data(), fp.data());
-      y[j] = c.y[j];
-      const VecX forward = (fp - f0) / hf;
-      const double column = central.cwiseAbs().maxCoeff();
-      const double forward_error = (forward - central).cwiseAbs().maxCoeff();
-      const double deviation = (J.col(j) - central).cwiseAbs().maxCoeff();
-      const double bound = 4 * forward_error + 1e-5 * column + 1e-12;
-      Eigen::Index row = 0;
-      (J.col(j) - central).cwiseAbs().maxCoeff(&row);
-      EXPECT_LE(deviation, bound) << "column " << state_name(c.model, j) << ", row "
-                                  << state_name(c.model, static_cast<int>(row)) << " (structured "
-                                  << J(row, j) << ", forward " << forward[row] << ", central "
-                                  << central[row] << "), |J| " << column;
-      worst_ratio = std::max(worst_ratio, deviation / bound);
-      for (int i = 0; i < n; ++i) {
-        if (group[i] >= 0 && group[j] >= 0 && group[i] != group[j]) {
-          ASSERT_EQ(central[i], 0.0) << state_name(c.model, i) << " / " << state_name(c.model, j);
+    // Every pair sticking, then every pair sliding (the friction modes are the caller's).
+    for (const int sliding : {0, 1}) {
+      if (sliding && c.contacts.pairs.empty()) continue;
+      SCOPED_TRACE(sliding ? "sliding" : "sticking");
+      std::fill(contact_data.sliding.begin(), contact_data.sliding.end(),
+                static_cast<char>(sliding));
+      const StateLayout layout = state_layout(c.model, options);
+      const int n = layout.size;
+      Data data(c.model);
+      data.muscle_excitation.setConstant(0.4);
+      const RhsFunction rhs = [&](double t, const double* y, double* ydot) {
+        evaluate_rhs(c.model, data, options, t, y, ydot);
+      };
+      StructuredJacobian structured(c.model, options);
+      Eigen::MatrixXd J(n, n);
+      EXPECT_EQ(structured.evaluate(data, rhs, {}, c.t, c.y.data(), J.data()),
+                1 + c.model.nq + c.model.nv);
+      if (!c.contacts.pairs.empty()) {
+        // The case must exercise contact forces.
+        evaluate_rhs(c.model, data, options, c.t, c.y.data(), VecX(n).data());
+        int touching = 0;
+        for (double f : contact_data.normal_force) touching += f > 0;
+        EXPECT_GE(touching, 4);
+      }
+      VecX f0(n), fp(n), fm(n), y = c.y;
+      rhs(c.t, y.data(), f0.data());
+      std::vector<int> group(n, -1);
+      const auto blocks = structured.local_blocks();
+      for (size_t b = 0; b < blocks.size(); ++b) {
+        for (int i : blocks[b]) group[i] = static_cast<int>(b);
+      }
+      double worst_ratio = 0;
+      for (int j = 0; j < n; ++j) {
+        const double scale = std::max(std::abs(c.y[j]), 1e-2);
+        const double hc = std::cbrt(std::numeric_limits<double>::epsilon()) * scale;
+        const double hf = structured.difference_step(j, c.y[j]);
+        y[j] = c.y[j] + hc;
+        rhs(c.t, y.data(), fp.data());
+        y[j] = c.y[j] - hc;
+        rhs(c.t, y.data(), fm.data());
+        const VecX central = (fp - fm) / (2 * hc);
+        y[j] = c.y[j] + hf;
+        rhs(c.t, y.data(), fp.data());
+        y[j] = c.y[j];
+        const VecX forward = (fp - f0) / hf;
+        const double column = central.cwiseAbs().maxCoeff();
+        const double forward_error = (forward - central).cwiseAbs().maxCoeff();
+        const double deviation = (J.col(j) - central).cwiseAbs().maxCoeff();
+        const double bound = 4 * forward_error + 1e-5 * column + 1e-12;
+        Eigen::Index row = 0;
+        (J.col(j) - central).cwiseAbs().maxCoeff(&row);
+        EXPECT_LE(deviation, bound)
+            << "column " << state_name(c.model, j) << ", row "
+            << state_name(c.model, static_cast<int>(row)) << " (structured " << J(row, j)
+            << ", forward " << forward[row] << ", central " << central[row] << "), |J| " << column;
+        worst_ratio = std::max(worst_ratio, deviation / bound);
+        for (int i = 0; i < n; ++i) {
+          if (group[i] >= 0 && group[j] >= 0 && group[i] != group[j]) {
+            ASSERT_EQ(central[i], 0.0) << state_name(c.model, i) << " / " << state_name(c.model, j);
+          }
         }
       }
+      std::printf("worst deviation / bound: %.3g\n", worst_ratio);
     }
-    std::printf("worst deviation / bound: %.3g\n", worst_ratio);
   }
 }
 
