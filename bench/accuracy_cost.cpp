@@ -3,12 +3,12 @@
 // reference run, versus their wall and CPU time. Writes accuracy_cost.csv and accuracy_cost.md (and
 // with --plot accuracy_cost.png through Debian's matplotlib) into --out. See bench/README.md.
 //
-// The reference is CVODE BDF at rtol = atol = 1e-10 (--reference), except for braking and
-// braking-passive, where CVODE at 1e-9 or tighter crawls through the contact and friction
-// switches near t = 0.125 s with 1e-8 s steps: there it is fixed-step RK4 at h = 1e-6 s
-// (--reference-for). Each reference's own error is estimated by a "reference check" row (the
-// same method one notch coarser). References are cached in --cache, keyed by a hash of the
-// scenario's and its model's file text and the reference settings; missing ones run in
+// The reference is CVODE BDF at rtol = atol = 1e-10 (--reference; --reference-for sets another
+// per scenario). Until the friction switches were located events (2026-12-17) CVODE crawled
+// through braking at 1e-9 or tighter, and braking's references were fixed-step RK4 at 1e-6 s.
+// Each reference's own error is estimated by a "reference check" row (the same method one
+// notch coarser). References are cached in --cache, keyed by a hash of the equations' version,
+// the scenario's and its model's file text and the reference settings; missing ones run in
 // parallel threads (one per core) before any timed candidate; the candidates run one at a time.
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -36,6 +36,10 @@ namespace allmin {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// Part of the reference cache key: change it whenever the model's equations change (the files'
+// text alone then leaves stale references). 2026-12-17: stick-slip friction with hysteresis.
+constexpr const char* kEquationsVersion = "friction modes with hysteresis (2026-12-17)";
 
 // This process's CPU time [s]: with one thread running, the time the run would take on an idle
 // core (the machine is shared; wall time includes waiting for the CPU).
@@ -435,9 +439,7 @@ int run(int argc, char** argv) {
   std::string rtol_list = "1e-3,1e-4,1e-5,1e-6,1e-7,1e-8";
   std::string step_list = "2e-4,1e-4,5e-5,2e-5,1e-5";
   bool regenerate = false, plot = false, quick = false, reference_only = false;
-  // CVODE at rtol <= 1e-9 crawls through braking's contact and friction switches near
-  // t = 0.125 s (1e-8 s steps; at 1e-10 still at 0.1243 s after 5 minutes): fixed-step RK4 there.
-  std::vector<std::string> reference_overrides{"braking=rk4:1e-6", "braking-passive=rk4:1e-6"};
+  std::vector<std::string> reference_overrides;
   app.add_option("-s,--scenario", scenario_args,
                  "scenario names (scenarios/<name>.yaml) or files; default braking, arm-flexion");
   app.add_option("-o,--out", out_dir, "output folder (created)")->capture_default_str();
@@ -487,7 +489,8 @@ int run(int argc, char** argv) {
     }
     sr.reference_settings = parse_reference(spec);
     std::ostringstream key;
-    key << read_text(sr.file) << "\n--model--\n"
+    key << kEquationsVersion << "\n--scenario--\n"
+        << read_text(sr.file) << "\n--model--\n"
         << read_text(sr.loaded.scenario.model_file) << "\n--reference--\n"
         << describe_reference(sr.reference_settings);
     char hex[17];
