@@ -1000,6 +1000,20 @@ PYBIND11_MODULE(_allmin, m) {
       .def(
           "advance_to", [](Simulation& sim, double t) { return to_numpy(sim.advance_to(t)); },
           py::arg("t"), "advance to time t; returns the state")
+      .def(
+          "set_breakpoints",
+          [](Simulation& sim, const std::vector<double>& times) {
+            for (double t : times) {
+              if (!std::isfinite(t)) throw py::value_error("breakpoints must be finite");
+            }
+            sim.set_breakpoints(times);
+          },
+          py::arg("times"),
+          "times [s] at which the integrator must stop rather than step across, e.g. where "
+          "you will change the excitation or where an input has a kink: the integrator then "
+          "lands on each one exactly (otherwise it may have run past a requested time, and a "
+          "change made there takes effect at its internal time). Replaces earlier ones; times "
+          "<= 0 and duplicates are ignored")
       .def_property_readonly("time", &Simulation::time)
       .def_property(
           "state", [](const Simulation& sim) { return to_numpy(sim.state()); },

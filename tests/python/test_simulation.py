@@ -205,3 +205,28 @@ def test_contact_errors(model, change, message):
     change(c)
     with pytest.raises(ValueError, match=message):
         allmin.Simulation(model, contacts=c)
+
+
+def test_breakpoints_make_an_excitation_change_exact(model):
+    # An excitation change after advance_to(0.1) takes effect at the integrator's internal time,
+    # which CVODE may have run past 0.1; with 0.1 as a breakpoint it lands there. Reference: a
+    # clean restart at 0.1 after the change. With the breakpoint the runs differ only by their
+    # integration errors (rtol 1e-6: 1.7e-6 rad when written; bound 2e-5); without it by the
+    # overrun times the change's effect (1.4e-3 rad when written).
+    def run(breakpoints, restart):
+        sim = allmin.Simulation(model)
+        if breakpoints:
+            sim.set_breakpoints([0.1])
+        sim.reset(sim.rest_state())
+        sim.excitation = np.full(len(model.muscle_names), 0.05)
+        sim.advance_to(0.1)
+        sim.excitation = np.full(len(model.muscle_names), 0.5)
+        if restart:
+            sim.reset(sim.state, t0=0.1)
+        return sim.advance_to(0.2)[:model.nq]
+
+    reference = run(False, True)
+    assert np.max(np.abs(run(True, False) - reference)) < 2e-5
+    assert np.max(np.abs(run(False, False) - reference)) > 1e-4  # the control: it matters
+    with pytest.raises(ValueError, match="finite"):
+        allmin.Simulation(model).set_breakpoints([float("nan")])
