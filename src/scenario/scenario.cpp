@@ -353,7 +353,8 @@ LoadedScenario load_scenario(const std::string& file) {
   }
   if (const YAML::Node n = present(top, "integrator")) {
     MapReader m(reader, n, "integrator",
-                {"kind", "rtol", "atol", "step", "max_step", "max_steps", "max_order"});
+                {"kind", "rtol", "atol", "step", "max_step", "max_steps", "max_order",
+                 "jacobian_interval"});
     if (const YAML::Node k = present(m, "kind")) {
       const std::string kind =
           reader.choice(k, m.field("kind"), {"cvode_bdf", "arkode_erk", "fixed_step"});
@@ -385,6 +386,13 @@ LoadedScenario load_scenario(const std::string& file) {
       if (s.integrator.kind != IntegratorKind::cvode_bdf)
         reader.fail(m.optional("max_order"), m.field("max_order"), "only for kind cvode_bdf");
       s.integrator.max_order = static_cast<int>(whole("max_order", 1, 5));
+    }
+    if (m.has("jacobian_interval")) {
+      if (s.integrator.kind != IntegratorKind::cvode_bdf) {
+        reader.fail(m.optional("jacobian_interval"), m.field("jacobian_interval"),
+                    "only for kind cvode_bdf");
+      }
+      s.integrator.jacobian_interval = static_cast<int>(whole("jacobian_interval", 1, 1e6));
     }
   }
   if (const YAML::Node n = present(top, "forces")) {

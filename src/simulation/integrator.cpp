@@ -319,6 +319,9 @@ void Integrator::reset(double t0, const Eigen::Ref<const Eigen::VectorXd>& y0) {
     s.check(CVodeSetMaxNumSteps(s.memory, o.max_steps), "CVodeSetMaxNumSteps");
     if (o.max_step > 0) s.check(CVodeSetMaxStep(s.memory, o.max_step), "CVodeSetMaxStep");
     if (o.max_order > 0) s.check(CVodeSetMaxOrd(s.memory, o.max_order), "CVodeSetMaxOrd");
+    if (o.jacobian_interval > 0) {
+      s.check(CVodeSetJacEvalFrequency(s.memory, o.jacobian_interval), "CVodeSetJacEvalFrequency");
+    }
   } else {
     s.memory = ERKStepCreate(&Impl::callback, t0, s.y, s.context);
     if (!s.memory) throw IntegrationError(t0, "SUNDIALS ERKStepCreate failed");

@@ -50,6 +50,11 @@ struct IntegratorSettings {
   // tolerances the lightly damped oscillations (joint-limit springs, tendons on light
   // segments) make higher orders fail (docs/simulation.md).
   int max_order = 0;
+  // cvode_bdf: the most steps between two Jacobian evaluations (CVODE's msbj; 0 = CVODE's 51).
+  // Newton converges in about 1.2 iterations per step on the examples, so the Jacobian can
+  // be older: 100 took 0.82-1.00x the right-hand sides of 51 on all six example scenarios,
+  // where 200 took up to 1.7x the steps (docs/simulation.md).
+  int jacobian_interval = 100;
   JacobianMethod jacobian = JacobianMethod::structured;
   LinearSolverKind linear_solver = LinearSolverKind::schur;
 };

@@ -212,6 +212,9 @@ BASE = "format: allmin-scenario/1\nduration: 0.1\n"
     (BASE + "integrator: {max_steps: 2.5}\n", 3, "whole number"),
     (BASE + "integrator: {kind: arkode_erk, max_order: 2}\n", 3, "only for kind cvode_bdf"),
     (BASE + "integrator: {max_order: 6}\n", 3, "in [1, 5]"),
+    (BASE + "integrator: {kind: fixed_step, jacobian_interval: 50}\n", 3,
+     "only for kind cvode_bdf"),
+    (BASE + "integrator: {jacobian_interval: 0}\n", 3, "whole number in [1, 1e+06]"),
 ])
 def test_bad_scenario_sections(cli, tmp_path, text, line, message):
     scenario = tmp_path / "bad.yaml"

@@ -670,6 +670,26 @@ TEST(StructuredJacobian, BrakingAgreesWithDifferenceQuotients) {
               structured_run.wall_time, old_run.wall_time);
 }
 
+// The Jacobian interval reaches CVODE: with at most 5 steps between Jacobians nearly every
+// Newton-matrix setup (at most 20 steps apart) evaluates one; with 1000 only convergence
+// failures and large step changes ask for them (49 against 11 when written). The trajectories
+// agree to within the tolerance.
+TEST(StructuredJacobian, JacobianIntervalIsCvodes) {
+  const test::SimulationCase c = test::arm_flexion_case();
+  IntegratorSettings often, rarely;
+  often.jacobian_interval = 5;
+  rarely.jacobian_interval = 1000;
+  IntegratorStats often_stats, rarely_stats;
+  const auto q_often = test::run_case(c, often, &often_stats);
+  const auto q_rarely = test::run_case(c, rarely, &rarely_stats);
+  EXPECT_GT(often_stats.jacobian_evaluations, 3 * rarely_stats.jacobian_evaluations);
+  // Both within the tolerance-level error of ArmFlexionConvergesToTheReference at 1e-6.
+  EXPECT_LT(test::max_difference(q_often, q_rarely), 1e-3);
+  std::printf("jacobian_interval 5: %ld Jacobians / %ld steps; 1000: %ld / %ld\n",
+              often_stats.jacobian_evaluations, often_stats.steps,
+              rarely_stats.jacobian_evaluations, rarely_stats.steps);
+}
+
 // Arm flexion (0.2 s) through Simulation with the structured Jacobian and Schur solver against
 // CVODE's difference quotients and dense LU at 1e-11, with the bound of
 // Integrator.ArmFlexionImplicitAndExplicitAgree (1e3 x the tolerance; the error must also
