@@ -425,11 +425,18 @@ void Integrator::advance_to(double t_out, Eigen::Ref<Eigen::VectorXd> y_out, dou
   if (!s.step_hook) {
     // Goes on after a located mode switch (ROOT_RETURN) and after a stop time reached exactly at
     // an earlier t_out, which stays set and is returned first (TSTOP_RETURN before t_out).
+    long switches = 0;
     do {
       const int flag = s.cvode() ? CVode(s.memory, t_out, s.y, &t_reached, CV_NORMAL)
                                  : ERKStepEvolve(s.memory, t_out, s.y, &t_reached, ARK_NORMAL);
       if (flag < 0) solver_failure(flag);
-      if (s.root_return(flag)) s.switch_modes_at(t_reached, stop_or_inf);
+      if (s.root_return(flag)) {
+        // Each switch restarts the solver's own step budget: bound them as steps (a cascade of
+        // switches must end in an error, not a hang).
+        if (++switches > s.settings.max_steps)
+          solver_failure(s.cvode() ? CV_TOO_MUCH_WORK : ARK_TOO_MUCH_WORK);
+        s.switch_modes_at(t_reached, stop_or_inf);
+      }
     } while (t_reached < t_out);
   } else {
     // One accepted step at a time, each shown to the hook, until the internal time passes

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <vector>
 
 #include "model/load_model.hpp"
@@ -352,6 +353,48 @@ TEST(Integrator, RisingEventFunctionsDoNotSwitch) {
     integrator.advance_to(1.0, y);
     EXPECT_EQ(calls, 0);
     EXPECT_NEAR(y[0], 1.0, 1e-9);
+  }
+}
+
+// A Zeno cascade of switches ends: the triangle wave (slope 1) between -a and a with
+// a = (1 - t) / 2 switches ever faster as t nears 1, each half-period a third of the one
+// before (infinitely many switches before t = 1). The root finder's resolution (about 100 ulp
+// of t) ends it after some 30 switches, when a half-period falls below it (30 and 15-16 when
+// written, CVODE and ERK), with or without the step hook; the run then either goes on past
+// t = 1 or stops with an IntegrationError (a cascade longer than max_steps does).
+TEST(Integrator, ZenoSwitchesEnd) {
+  for (const IntegratorKind kind : {IntegratorKind::cvode_bdf, IntegratorKind::arkode_erk}) {
+    for (const bool hook : {false, true}) {
+      SCOPED_TRACE(testing::Message() << to_string(kind) << (hook ? ", step hook" : ""));
+      bool up = true;
+      IntegratorSettings settings;
+      settings.kind = kind;
+      settings.max_steps = 2000;
+      Integrator integrator(
+          1, [&up](double, const double*, double* ydot) { ydot[0] = up ? 1.0 : -1.0; }, settings);
+      EventSupport events;
+      events.count = 1;
+      events.evaluate = [&up](double t, const double* y, double* g) {
+        g[0] = up ? 0.5 * (1 - t) - y[0] : y[0] + 0.5 * (1 - t);
+      };
+      long switches = 0;
+      events.switch_modes = [&](double, const double*, const int* falling) {
+        if (!falling[0]) return false;
+        up = !up;
+        ++switches;
+        return true;
+      };
+      integrator.set_events(events);
+      if (hook) integrator.set_step_hook([](double, const double*, const double*) {});
+      integrator.reset(0, Eigen::VectorXd::Zero(1));
+      Eigen::VectorXd y(1);
+      try {
+        integrator.advance_to(2.0, y);
+      } catch (const IntegrationError&) {
+      }
+      EXPECT_GT(switches, 5);
+      EXPECT_LE(switches, 100);
+    }
   }
 }
 
