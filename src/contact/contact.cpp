@@ -116,6 +116,13 @@ Vec3 contact_point(const Data& data, const ContactSphere& sphere, const Vec3& n)
   return c - Q * sphere.radii.cwiseProduct(En) / En.norm();
 }
 
+// d^n; the Hertz exponent 1.5 as d sqrt(d), a fraction of pow's cost (within 1 ulp of it).
+double power(double d, double n) {
+  return n == 1.5 ? d * std::sqrt(d) : std::pow(d, n);
+}
+
+const Transform kWorldFrame{};
+
 }  // namespace
 
 void initial_anchors(const Model& model, const ContactModel& contacts, const Data& data,
@@ -134,13 +141,16 @@ void initial_anchors(const Model& model, const ContactModel& contacts, const Dat
 
 void contact_forces(const Model& model, const ContactModel& contacts, Data& data, ContactData& out,
                     const double* anchors, double* anchor_rates) {
+  // The vehicle frame once for all its planes.
+  const bool vehicle = model.root_mode == RootMode::prescribed;
+  const Transform vehicle_frame = vehicle ? vehicle_pose(model, data) : Transform{};
   for (size_t i = 0; i < contacts.pairs.size(); ++i) {
     const ContactPair& pair = contacts.pairs[i];
     const ContactSphere& sphere = contacts.spheres[pair.sphere];
     const ContactPlane& plane = contacts.planes[pair.plane];
     const ContactLaw& law = pair.law;
     // World quantities; the anchor and its rate live in the plane's frame.
-    const Transform frame = plane_frame(model, data, plane);
+    const Transform& frame = plane.frame == PlaneFrame::vehicle ? vehicle_frame : kWorldFrame;
     const Vec3 n = frame.R * plane.normal;
     const Vec3 p = contact_point(data, sphere, n);
     const Vec3 v = point_velocity(data, sphere.body, p) - plane_frame_velocity(data, plane, p);
@@ -155,7 +165,7 @@ void contact_forces(const Model& model, const ContactModel& contacts, Data& data
     out.point[i] = p;
     const double depth_rate = -n.dot(v);
     const double F_n = depth <= 0 ? 0.0
-                                  : std::max(0.0, law.stiffness * std::pow(depth, law.exponent) *
+                                  : std::max(0.0, law.stiffness * power(depth, law.exponent) *
                                                       (1 + law.dissipation * depth_rate));
     const Vec3 spring = -law.tangential_stiffness * s - law.tangential_damping * v_t;
     const double spring_norm = spring.norm();
