@@ -199,8 +199,7 @@ void contact_forces(const Model& model, const ContactModel& contacts, Data& data
   }
 }
 
-bool set_friction_modes_from_forces(const ContactModel& contacts, ContactData& out) {
-  bool changed = false;
+void set_friction_modes_from_forces(const ContactModel& contacts, ContactData& out) {
   for (size_t i = 0; i < contacts.pairs.size(); ++i) {
     const ContactLaw& law = contacts.pairs[i].law;
     const double F_n = out.normal_force[i];
@@ -208,11 +207,8 @@ bool set_friction_modes_from_forces(const ContactModel& contacts, ContactData& o
                                               : law.mu_static * F_n - out.switch_margin[i];
     // At |f| = mu_s F_n exactly (a frictionless pair at rest) the margin would start at 0,
     // where the root finder cannot see it fall: sliding.
-    const char sliding = out.penetration[i] <= 0 || spring_norm >= law.mu_static * F_n;
-    changed |= sliding != out.sliding[i];
-    out.sliding[i] = sliding;
+    out.sliding[i] = out.penetration[i] <= 0 || spring_norm >= law.mu_static * F_n;
   }
-  return changed;
 }
 
 }  // namespace allmin

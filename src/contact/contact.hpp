@@ -107,9 +107,8 @@ void contact_forces(const Model& model, const ContactModel& contacts, Data& data
                     const double* anchors, double* anchor_rates);
 
 // The modes a law without memory gives at the last contact_forces: sliding out of contact and
-// where |f| >= mu_s F_n (a start, or a restart from a given state). Returns whether any
-// changed; then evaluate again.
-bool set_friction_modes_from_forces(const ContactModel& contacts, ContactData& out);
+// where |f| >= mu_s F_n (a start, or a restart from a given state); evaluate again after it.
+void set_friction_modes_from_forces(const ContactModel& contacts, ContactData& out);
 
 // Anchors (in the plane's frame) at the current contact points: a start without tangential
 // stretch.

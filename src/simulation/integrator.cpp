@@ -116,9 +116,19 @@ struct Integrator::Impl {
   double rhs_failure_time = 0;
 
   bool cvode() const { return settings.kind == IntegratorKind::cvode_bdf; }
+  // stop_time: infinite for none (always for the fixed step, whose steps are its grid).
   void switch_modes_at(double t_event, double stop_time);
   IntegratorStats solver_counts() const;  // since the last (re)initialisation
   bool root_return(int flag) const { return flag == (cvode() ? CV_ROOT_RETURN : ARK_ROOT_RETURN); }
+  // The k-th derivative of the solver's interpolant at `at` (within its last step) into out.
+  void interpolate(double at, int k, N_Vector out) const {
+    check(cvode() ? CVodeGetDky(memory, at, k, out) : ERKStepGetDky(memory, at, k, out), "GetDky");
+  }
+  // Shows the step hook the state y at `at` (the interpolant's derivative as dy/dt).
+  void show_step(double at) {
+    interpolate(at, 1, dydt);
+    step_hook(at, N_VGetArrayPointer(y), N_VGetArrayPointer(dydt));
+  }
 
   // The SUNDIALS callback: calls rhs, turns exceptions and non-finite derivatives into an
   // unrecoverable failure (-1) with a message naming time and state.
@@ -380,7 +390,7 @@ void Integrator::Impl::switch_modes_at(double t_event, double stop_time) {
   } else {
     // ERKStepReset keeps the counters, the step size and the options.
     check(ERKStepReset(memory, t_event, y), "ERKStepReset");
-    if (std::isfinite(stop_time) && settings.kind != IntegratorKind::fixed_step)
+    if (std::isfinite(stop_time))
       check(ERKStepSetStopTime(memory, stop_time), "ERKStepSetStopTime");
   }
 }
@@ -407,9 +417,7 @@ void Integrator::advance_to(double t_out, Eigen::Ref<Eigen::VectorXd> y_out, dou
   const double stop_or_inf = stops ? stop_time : std::numeric_limits<double>::infinity();
   if (s.switch_pending && t_out < s.pending_time) {
     // Still before the switch found past an earlier output: within the step already taken.
-    s.check(
-        s.cvode() ? CVodeGetDky(s.memory, t_out, 0, s.y) : ERKStepGetDky(s.memory, t_out, 0, s.y),
-        "GetDky");
+    s.interpolate(t_out, 0, s.y);
     s.t = t_out;
     y_out = Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(s.y), s.size);
     return;
@@ -417,9 +425,7 @@ void Integrator::advance_to(double t_out, Eigen::Ref<Eigen::VectorXd> y_out, dou
   if (s.switch_pending) {
     // The switch found past an earlier output: its state from the same interpolant.
     s.switch_pending = false;
-    s.check(s.cvode() ? CVodeGetDky(s.memory, s.pending_time, 0, s.y)
-                      : ERKStepGetDky(s.memory, s.pending_time, 0, s.y),
-            "GetDky");
+    s.interpolate(s.pending_time, 0, s.y);
     s.switch_modes_at(s.pending_time, stop_or_inf);
   }
   if (!s.step_hook) {
@@ -464,12 +470,7 @@ void Integrator::advance_to(double t_out, Eigen::Ref<Eigen::VectorXd> y_out, dou
         // y is at the located switch, inside the step just taken: the hook sees that state
         // (the solution up to the switch), then the integration restarts there. Past t_out,
         // y(t_out) comes first from the step's interpolant and the switch waits for the next call.
-        if (t_returned > t_before) {
-          s.check(s.cvode() ? CVodeGetDky(s.memory, t_returned, 1, s.dydt)
-                            : ERKStepGetDky(s.memory, t_returned, 1, s.dydt),
-                  "GetDky");
-          s.step_hook(t_returned, N_VGetArrayPointer(s.y), N_VGetArrayPointer(s.dydt));
-        }
+        if (t_returned > t_before) s.show_step(t_returned);
         if (t_returned > t_out) {
           s.switch_pending = true;
           s.pending_time = t_returned;
@@ -482,17 +483,10 @@ void Integrator::advance_to(double t_out, Eigen::Ref<Eigen::VectorXd> y_out, dou
       }
       t_internal = t_returned;                 // ONE_STEP: the new internal time
       if (!(t_internal > t_before)) continue;  // a stop time reached before: no new step
-      s.check(s.cvode() ? CVodeGetDky(s.memory, t_internal, 1, s.dydt)
-                        : ERKStepGetDky(s.memory, t_internal, 1, s.dydt),
-              "GetDky");
-      s.step_hook(t_internal, N_VGetArrayPointer(s.y), N_VGetArrayPointer(s.dydt));
+      s.show_step(t_internal);
     }
     // y(t_out) from the interpolant; after a restart exactly at t_out, y is already there.
-    if (!switched_at_t_out) {
-      s.check(
-          s.cvode() ? CVodeGetDky(s.memory, t_out, 0, s.y) : ERKStepGetDky(s.memory, t_out, 0, s.y),
-          "GetDky");
-    }
+    if (!switched_at_t_out) s.interpolate(t_out, 0, s.y);
     t_reached = t_out;
   }
   s.t = t_reached;
