@@ -68,6 +68,9 @@ ResultsTable read_results_csv(const std::string& file) {
         throw ModelError(file, {line_number, col}, "",
                          "more fields than the header's " + std::to_string(table.columns.size()));
       }
+      // The last field of a short row, whatever it holds (nothing after a comma, "-", "1e"), is
+      // where the row was cut off: reported as such below.
+      if (end == line.size() && count + 1 < table.columns.size()) break;
       char* parse_end = nullptr;
       const double v = std::strtod(field.c_str(), &parse_end);
       if (field.empty() || *parse_end != '\0' || !std::isfinite(v)) {

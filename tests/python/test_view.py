@@ -166,12 +166,18 @@ def test_view_bad_results_folders(cli, arm_run, tmp_path):
     (no_scene / "scene.json").unlink()
     assert "scene.json" in one_error(run(cli, "view", str(no_scene)))
 
-    # Cut off in the middle of row 7 (line 8), as a killed run would leave it.
+    # Cut off in row 7 (line 8), as a killed run would leave it: within a number, and just
+    # after a comma.
     cut = copy_run(arm_run, tmp_path / "cut")
     lines = (cut / "results.csv").read_text().splitlines(keepends=True)
-    (cut / "results.csv").write_text("".join(lines[:7]) + lines[7][: len(lines[7]) // 2])
-    msg = one_error(run(cli, "view", str(cut)))
-    assert re.search(r"results\.csv:8:\d+: error: .*cut off", msg), msg
+    row = lines[7]
+    middle = len(row) // 2
+    after_comma = row.index(",", middle) + 1
+    within_number = after_comma + 1
+    for end in (within_number, after_comma):
+        (cut / "results.csv").write_text("".join(lines[:7]) + row[:end])
+        msg = one_error(run(cli, "view", str(cut)))
+        assert re.search(r"results\.csv:8:\d+: error: .*cut off", msg), (end, msg)
 
     garbled = copy_run(arm_run, tmp_path / "garbled")
     lines = (garbled / "results.csv").read_text().splitlines(keepends=True)
