@@ -165,24 +165,27 @@ BlockSchurSolver::BlockSchurSolver(int size, const std::vector<std::vector<int>>
   }
 }
 
-// Row p of A is e_p - g e_v for every pair, g = -A(p, v) read from A: A(p, p) == 1 and no
-// other nonzero in the p rows than the A(p, v) != 0. Counting the nonzeros of the p rows column
-// by column reads A contiguously (the p rows of a hinge model are one range).
-bool BlockSchurSolver::kinematic_rows_exact(const double* A) {
+// Row p of M = scale X + shift I (diagonal entries fma(scale, x, shift), rounded once) is e_p - g
+// e_v for every pair, g = -M(p, v): M(p, p) == 1 and no other nonzero of X in the p rows than X(p,
+// p) and X(p, v) (scale != 0; an entry of X that scale underflows to 0 only makes the test
+// stricter). Counting the nonzeros of the p rows column by column reads X contiguously (the p rows
+// of a hinge model are one range).
+bool BlockSchurSolver::kinematic_rows_exact(const double* X, double scale, double shift) {
   const long n = size_;
   const int np = static_cast<int>(p_state_.size());
-  long expected = np;
+  long expected = 0;
   for (int k = 0; k < np; ++k) {
     const long p = p_state_[k];
-    if (A[p * n + p] != 1) return false;
-    g_[k] = -A[v_state_[k] * n + p];
+    const double diagonal = X[p * n + p], coupling = X[v_state_[k] * n + p];
+    if (std::fma(scale, diagonal, shift) != 1) return false;
+    g_[k] = -(scale * coupling);
     if (!std::isfinite(g_[k])) return false;
-    expected += g_[k] != 0;
+    expected += (diagonal != 0) + (coupling != 0);
   }
   long nonzeros = 0;  // NaN counts
   if (p_contiguous_) {
     // A branch-free count over one range per column: vectorized.
-    const double* rows = A + p_state_[0];
+    const double* rows = X + p_state_[0];
     for (long j = 0; j < n; ++j) {
       const double* column = rows + j * n;
       int count = 0;
@@ -192,7 +195,7 @@ bool BlockSchurSolver::kinematic_rows_exact(const double* A) {
   } else {
     const int* p = p_state_.data();
     for (long j = 0; j < n; ++j) {
-      const double* column = A + j * n;
+      const double* column = X + j * n;
       for (int k = 0; k < np; ++k) nonzeros += column[p[k]] != 0;
     }
   }
@@ -200,7 +203,7 @@ bool BlockSchurSolver::kinematic_rows_exact(const double* A) {
 }
 
 template <int NB>
-bool BlockSchurSolver::eliminate(Block& b, const double* A) {
+bool BlockSchurSolver::eliminate(Block& b, const double* X, double scale, double shift) {
   using Matrix = Eigen::Matrix<double, NB, NB>;
   using Vector = Eigen::Matrix<double, NB, 1>;
   const long n = size_;
@@ -215,7 +218,10 @@ bool BlockSchurSolver::eliminate(Block& b, const double* A) {
   const auto core_state = [&](int c) { return contiguous ? first + c : long{core[c]}; };
   Matrix block, inverse;
   for (int j = 0; j < NB; ++j) {
-    for (int i = 0; i < NB; ++i) block(i, j) = A[idx[j] * n + idx[i]];
+    for (int i = 0; i < NB; ++i) {
+      const double x = X[idx[j] * n + idx[i]];
+      block(i, j) = i == j ? std::fma(scale, x, shift) : scale * x;
+    }
   }
   if (!invert_small(block, inverse)) return false;
   b.inverse.template topLeftCorner<NB, NB>() = inverse;
@@ -227,11 +233,11 @@ bool BlockSchurSolver::eliminate(Block& b, const double* A) {
   double nonfinite = 0;  // sum of 0 * entry: 0 unless an entry is infinite or NaN
   int k = 0;
   for (int c = 0; c < nc; ++c) {
-    const double* column = A + core_state(c) * n;
+    const double* column = X + core_state(c) * n;
     Vector a;
     bool nonzero = false;
     for (int i = 0; i < NB; ++i) {
-      a[i] = column[idx[i]];
+      a[i] = scale * column[idx[i]];
       nonzero |= a[i] != 0;
     }
     if (!nonzero) continue;
@@ -246,10 +252,11 @@ bool BlockSchurSolver::eliminate(Block& b, const double* A) {
   // A zero A_cb row times an infinite coupling would put NaN into S below.
   if (!(nonfinite == 0)) return false;
 
-  // The range of core rows reaching the block (a muscle: every qd row, through M^-1).
+  // The range of core rows reaching the block (a muscle: every qd row, through M^-1), from the
+  // nonzeros of X.
   int lo = nc, hi = 0;
   for (int j = 0; j < NB; ++j) {
-    const double* column = A + idx[j] * n;
+    const double* column = X + idx[j] * n;
     for (int r = 0; r < lo; ++r) {
       if (column[core_state(r)] != 0) {
         lo = r;
@@ -269,12 +276,13 @@ bool BlockSchurSolver::eliminate(Block& b, const double* A) {
   const int m = hi - lo;
   double* rows = core_rows_.data() + b.value_offset;
   for (int j = 0; j < NB; ++j) {
-    const double* column = A + idx[j] * n;
+    const double* column = X + idx[j] * n;
     double* to = rows + j * nc;
     if (contiguous) {
-      std::copy_n(column + first + lo, m, to);
+      const double* from = column + first + lo;
+      for (int r = 0; r < m; ++r) to[r] = scale * from[r];
     } else {
-      for (int r = 0; r < m; ++r) to[r] = column[core[lo + r]];
+      for (int r = 0; r < m; ++r) to[r] = scale * column[core[lo + r]];
     }
   }
 
@@ -303,22 +311,25 @@ bool BlockSchurSolver::factor(Eigen::PartialPivLU<Eigen::MatrixXd>& lu,
   return true;
 }
 
-bool BlockSchurSolver::factorize(const double* A) {
+bool BlockSchurSolver::factorize(const double* X, double scale, double shift) {
   const long n = size_;
   const int nc = nc_;
-  reduced_ = !p_state_.empty() && kinematic_rows_exact(A);
+  reduced_ = !p_state_.empty() && kinematic_rows_exact(X, scale, shift);
   double* S = schur_.data();
   for (int c = 0; c < nc; ++c) {
-    const double* column = A + core_index(c) * n;
+    const double* column = X + core_index(c) * n;
+    double* s = S + static_cast<long>(c) * nc;
     if (core_contiguous_) {
-      std::copy_n(column + core_first_, nc, S + static_cast<long>(c) * nc);
+      const double* from = column + core_first_;
+      for (int r = 0; r < nc; ++r) s[r] = scale * from[r];
     } else {
-      for (int r = 0; r < nc; ++r) S[static_cast<long>(c) * nc + r] = column[core_[r]];
+      for (int r = 0; r < nc; ++r) s[r] = scale * column[core_[r]];
     }
+    s[c] = std::fma(scale, column[core_index(c)], shift);
   }
   for (Block& b : blocks_) {
     bool ok = false;
-    with_block_size(b.size, [&](auto nb) { ok = eliminate<nb()>(b, A); });
+    with_block_size(b.size, [&](auto nb) { ok = eliminate<nb()>(b, X, scale, shift); });
     if (!ok) return false;
   }
   if (nc == 0) return true;

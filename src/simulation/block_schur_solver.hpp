@@ -47,7 +47,11 @@ class BlockSchurSolver {
   // Factorizes A (column-major, size x size). Entries that couple two different blocks are
   // ignored (they must be zero for the solve to be exact). Returns false if a block or the
   // Schur complement is singular or not finite.
-  bool factorize(const double* A);
+  bool factorize(const double* A) { return factorize(A, 1.0, 0.0); }
+  // Factorizes the Newton matrix I - gamma J from J without forming it: each entry it needs is
+  // read as -gamma J(i, j), on the diagonal fma(-gamma, J(i, i), 1) (rounded once, where
+  // SUNMatScaleAddI rounds twice).
+  bool factorize_newton(const double* J, double gamma) { return factorize(J, -gamma, 1.0); }
   // Solves A x = b in place (after a successful factorize).
   void solve(double* b);
 
@@ -72,13 +76,15 @@ class BlockSchurSolver {
     std::array<double, kMaxBlockSize> local{};  // A_bb^-1 b_b during a solve
   };
 
+  // The factorization of M = scale X + shift I, reading X.
+  bool factorize(const double* X, double scale, double shift);
   template <int NB>
-  bool eliminate(Block& b, const double* A);
+  bool eliminate(Block& b, const double* X, double scale, double shift);
   template <int NB>
   void forward(Block& b, const double* x);
   template <int NB>
   void backward(const Block& b, double* x) const;
-  bool kinematic_rows_exact(const double* A);
+  bool kinematic_rows_exact(const double* X, double scale, double shift);
   bool factor(Eigen::PartialPivLU<Eigen::MatrixXd>& lu, const Eigen::MatrixXd& matrix);
   long core_index(int c) const { return core_contiguous_ ? core_first_ + c : core_[c]; }
 

@@ -40,9 +40,9 @@ std::string_view to_string(LinearSolverKind kind) {
 
 namespace {
 
-// BlockSchurSolver as a SUNDIALS direct linear solver on CVODE's dense Newton matrix
-// M = I - gamma J: CVODE keeps its own Jacobian reuse and scaling logic, only the
-// factorization and the solves are ours.
+// BlockSchurSolver as a SUNDIALS direct linear solver (setup and solve are Integrator::Impl's):
+// CVODE keeps its own logic of when to evaluate J and refactor, only the factorization and the
+// solves are ours.
 SUNLinearSolver_Type schur_type(SUNLinearSolver) {
   return SUNLINEARSOLVER_DIRECT;
 }
@@ -50,16 +50,6 @@ SUNLinearSolver_ID schur_id(SUNLinearSolver) {
   return SUNLINEARSOLVER_CUSTOM;
 }
 int schur_initialize(SUNLinearSolver) {
-  return SUNLS_SUCCESS;
-}
-int schur_setup(SUNLinearSolver solver, SUNMatrix matrix) {
-  auto& schur = *static_cast<BlockSchurSolver*>(solver->content);
-  // Recoverable: CVODE retries with a smaller step.
-  return schur.factorize(SUNDenseMatrix_Data(matrix)) ? SUNLS_SUCCESS : SUNLS_LUFACT_FAIL;
-}
-int schur_solve(SUNLinearSolver solver, SUNMatrix, N_Vector x, N_Vector b, realtype) {
-  N_VScale(1.0, b, x);
-  static_cast<BlockSchurSolver*>(solver->content)->solve(N_VGetArrayPointer(x));
   return SUNLS_SUCCESS;
 }
 int schur_free(SUNLinearSolver solver) {
@@ -98,6 +88,11 @@ struct Integrator::Impl {
   double t = 0;
   JacobianSupport jacobian;
   std::unique_ptr<BlockSchurSolver> schur;
+  // With our Jacobian (structured_jacobian()): J, kept here between evaluations (CVODE keeps
+  // no copy), and the gamma of the Newton matrix I - gamma J of the last setup.
+  Eigen::MatrixXd jacobian_matrix;
+  bool have_jacobian = false;
+  double newton_gamma = 0;
   long jacobian_rhs_evaluations = 0;  // right-hand sides inside jacobian.evaluate
   EventSupport events;
   std::vector<int> falling;  // the root finder's report, one entry per event function
@@ -105,8 +100,7 @@ struct Integrator::Impl {
   // last restart.
   IntegratorStats before_restart;
   long events_located = 0;
-  Eigen::MatrixXd last_jacobian;  // with events: the last one evaluated
-  bool have_last_jacobian = false, reuse_jacobian_once = false;
+  bool reuse_jacobian_once = false;  // after a mode switch's restart (switch_modes_at)
   // A mode switch found past the last output (single steps may run ahead of it): handled at
   // the start of the next advance_to, from the interpolant.
   bool switch_pending = false;
@@ -154,29 +148,58 @@ struct Integrator::Impl {
     return 0;
   }
 
-  static int jacobian_callback(double t, N_Vector y, N_Vector fy, SUNMatrix J, void* user, N_Vector,
-                               N_Vector, N_Vector) {
+  // CVODE's linear-system function with our Jacobian: J is evaluated into jacobian_matrix
+  // unless CVODE allows the last one (jok). The Schur solver then factors I - gamma J straight
+  // from J; for the dense LU it is formed in A. (CVODE's own version keeps a copy of J and,
+  // at every setup, copies it into A and scales it: two passes over n^2 entries, 6 % of
+  // braking's samples in perf.)
+  static int linear_system_callback(double t, N_Vector y, N_Vector fy, SUNMatrix A, booleantype jok,
+                                    booleantype* jcur, double gamma, void* user, N_Vector, N_Vector,
+                                    N_Vector) {
     Impl& self = *static_cast<Impl*>(user);
+    *jcur = SUNFALSE;
     try {
-      double* out = SUNDenseMatrix_Data(J);
-      const Eigen::Index n = self.size;
-      if (self.reuse_jacobian_once && self.have_last_jacobian) {
-        // The first Newton matrix after a mode switch's restart (switch_modes_at).
-        self.reuse_jacobian_once = false;
-        Eigen::Map<Eigen::MatrixXd>(out, n, n) = self.last_jacobian;
-        return 0;
+      if (self.reuse_jacobian_once && self.have_jacobian) {
+        // The first Newton matrix after a restart: the Jacobian from before the switch (a
+        // switch changes only the pairs' friction terms). Not current: if Newton fails
+        // with it, CVODE evaluates a fresh one before it cuts the step.
+      } else if (!jok || !self.have_jacobian) {
+        self.have_jacobian = false;  // until the evaluation completes
+        self.jacobian_rhs_evaluations += self.jacobian.evaluate(
+            t, N_VGetArrayPointer(y), N_VGetArrayPointer(fy), self.jacobian_matrix.data());
+        self.have_jacobian = true;
+        *jcur = SUNTRUE;
       }
-      self.jacobian_rhs_evaluations +=
-          self.jacobian.evaluate(t, N_VGetArrayPointer(y), N_VGetArrayPointer(fy), out);
-      if (self.events.count > 0) {
-        self.last_jacobian = Eigen::Map<Eigen::MatrixXd>(out, n, n);  // allocated in reset()
-        self.have_last_jacobian = true;
-      }
+      self.reuse_jacobian_once = false;
     } catch (const std::exception& e) {
       self.fail(t, e.what());
       return -1;
     }
+    self.newton_gamma = gamma;
+    if (!self.schur_solver()) {
+      // A = I - gamma J, in the order of SUNMatScaleAddI (the same values as CVODE's).
+      const Eigen::Index n = self.size;
+      Eigen::Map<Eigen::MatrixXd> matrix(SUNDenseMatrix_Data(A), n, n);
+      matrix = -gamma * self.jacobian_matrix;
+      matrix.diagonal().array() += 1.0;
+    }
     return 0;
+  }
+
+  // The Schur solver's setup and solve (its SUNLinearSolver's content is this Impl). With our
+  // Jacobian it factors I - gamma J from J; with CVODE's difference quotients, the matrix A
+  // CVODE formed.
+  static int schur_setup(SUNLinearSolver solver, SUNMatrix A) {
+    Impl& self = *static_cast<Impl*>(solver->content);
+    const bool ok = self.structured_jacobian() ? self.schur->factorize_newton(
+                                                     self.jacobian_matrix.data(), self.newton_gamma)
+                                               : self.schur->factorize(SUNDenseMatrix_Data(A));
+    return ok ? SUNLS_SUCCESS : SUNLS_LUFACT_FAIL;  // recoverable: CVODE retries a smaller step
+  }
+  static int schur_solve(SUNLinearSolver solver, SUNMatrix, N_Vector x, N_Vector b, realtype) {
+    N_VScale(1.0, b, x);
+    static_cast<Impl*>(solver->content)->schur->solve(N_VGetArrayPointer(x));
+    return SUNLS_SUCCESS;
   }
 
   static int event_callback(double t, N_Vector y, double* g, void* user) {
@@ -286,8 +309,8 @@ void Integrator::reset(double t0, const Eigen::Ref<const Eigen::VectorXd>& y0) {
   s.before_restart = IntegratorStats{};
   s.events_located = 0;
   s.switch_pending = false;
-  s.reuse_jacobian_once = s.have_last_jacobian = false;
-  if (s.events.count > 0 && s.structured_jacobian()) s.last_jacobian.resize(s.size, s.size);
+  s.reuse_jacobian_once = s.have_jacobian = false;
+  if (s.cvode() && s.structured_jacobian()) s.jacobian_matrix.resize(s.size, s.size);
   s.y = N_VNew_Serial(s.size, s.context);
   install_fast_serial_ops(s.y);  // the integrators' work vectors are clones of y
   s.dydt = N_VNew_Serial(s.size, s.context);
@@ -303,8 +326,9 @@ void Integrator::reset(double t0, const Eigen::Ref<const Eigen::VectorXd>& y0) {
     } else {
       s.check(CVodeSVtolerances(s.memory, o.rtol, s.absolute_tolerances()), "CVodeSVtolerances");
     }
-    // CVODE copies the Jacobian and forms I - gamma J at every Newton-matrix setup; SUNDIALS'
-    // dense versions index column by column (about 27 % of a run of the bundled model).
+    // With CVODE's difference-quotient Jacobian, CVODE copies it and forms I - gamma J at
+    // every Newton-matrix setup; SUNDIALS' dense versions index column by column (about 27 %
+    // of a run of the bundled model).
     s.matrix = SUNDenseMatrix(s.size, s.size, s.context);
     install_fast_dense_ops(s.matrix);  // and its clone, CVODE's saved Jacobian
     if (s.schur_solver()) {
@@ -313,19 +337,19 @@ void Integrator::reset(double t0, const Eigen::Ref<const Eigen::VectorXd>& y0) {
                                                      s.jacobian.kinematic_pairs);
       }
       s.solver = SUNLinSolNewEmpty(s.context);
-      s.solver->content = s.schur.get();
+      s.solver->content = &s;
       s.solver->ops->gettype = schur_type;
       s.solver->ops->getid = schur_id;
       s.solver->ops->initialize = schur_initialize;
-      s.solver->ops->setup = schur_setup;
-      s.solver->ops->solve = schur_solve;
+      s.solver->ops->setup = &Impl::schur_setup;
+      s.solver->ops->solve = &Impl::schur_solve;
       s.solver->ops->free = schur_free;
     } else {
       s.solver = SUNLinSol_Dense(s.y, s.matrix, s.context);
     }
     s.check(CVodeSetLinearSolver(s.memory, s.solver, s.matrix), "CVodeSetLinearSolver");
     if (s.structured_jacobian())
-      s.check(CVodeSetJacFn(s.memory, &Impl::jacobian_callback), "CVodeSetJacFn");
+      s.check(CVodeSetLinSysFn(s.memory, &Impl::linear_system_callback), "CVodeSetLinSysFn");
     s.check(CVodeSetMaxNumSteps(s.memory, o.max_steps), "CVodeSetMaxNumSteps");
     if (o.max_step > 0) s.check(CVodeSetMaxStep(s.memory, o.max_step), "CVodeSetMaxStep");
     if (o.max_order > 0) s.check(CVodeSetMaxOrd(s.memory, o.max_order), "CVodeSetMaxOrd");

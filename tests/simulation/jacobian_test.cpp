@@ -543,6 +543,20 @@ TEST(BlockSchurSolver, NewtonMatricesMatchDenseLu) {
       std::ostringstream what;
       what << "n " << n << ", g " << g;
       expect_solves_like_dense_lu(solver, A, b, what.str());
+      // From J itself (what the integrator factors): the same matrix as A but for the
+      // diagonal's rounding (one fma), so the same bound against A's dense LU; with that
+      // rounding formed explicitly, the same answer to the last bit.
+      ASSERT_TRUE(solver.factorize_newton(J.data(), g));
+      EXPECT_TRUE(solver.reduced());
+      expect_solves_like_dense_lu(solver, A, b, what.str() + ", from J");
+      Eigen::VectorXd from_jacobian = b;
+      solver.solve(from_jacobian.data());
+      Eigen::MatrixXd formed = -g * J;
+      for (int i = 0; i < n; ++i) formed(i, i) = std::fma(-g, J(i, i), 1.0);
+      ASSERT_TRUE(solver.factorize(formed.data()));
+      Eigen::VectorXd from_formed = b;
+      solver.solve(from_formed.data());
+      EXPECT_EQ((from_jacobian - from_formed).cwiseAbs().maxCoeff(), 0.0) << what.str();
       // The q rows with a rounding-level error, as a difference quotient of CVODE's gives them.
       Eigen::MatrixXd inexact = A;
       inexact(pairs[0].first, pairs[0].first) += std::numeric_limits<double>::epsilon();
