@@ -170,7 +170,8 @@ BlockSchurSolver::BlockSchurSolver(int size, const std::vector<std::vector<int>>
 // p) and X(p, v) (scale != 0; an entry of X that scale underflows to 0 only makes the test
 // stricter). Counting the nonzeros of the p rows column by column reads X contiguously (the p rows
 // of a hinge model are one range).
-bool BlockSchurSolver::kinematic_rows_exact(const double* X, double scale, double shift) {
+bool BlockSchurSolver::kinematic_rows_exact(const double* X, double scale, double shift,
+                                            bool same_pattern) {
   const long n = size_;
   const int np = static_cast<int>(p_state_.size());
   long expected = 0;
@@ -182,6 +183,8 @@ bool BlockSchurSolver::kinematic_rows_exact(const double* X, double scale, doubl
     if (!std::isfinite(g_[k])) return false;
     expected += (diagonal != 0) + (coupling != 0);
   }
+  // The count depends on X's nonzeros only.
+  if (same_pattern) return kinematic_pattern_;
   long nonzeros = 0;  // NaN counts
   if (p_contiguous_) {
     // A branch-free count over one range per column: vectorized.
@@ -203,7 +206,8 @@ bool BlockSchurSolver::kinematic_rows_exact(const double* X, double scale, doubl
 }
 
 template <int NB>
-bool BlockSchurSolver::eliminate(Block& b, const double* X, double scale, double shift) {
+bool BlockSchurSolver::eliminate(Block& b, const double* X, double scale, double shift,
+                                 bool same_pattern) {
   using Matrix = Eigen::Matrix<double, NB, NB>;
   using Vector = Eigen::Matrix<double, NB, 1>;
   const long n = size_;
@@ -232,47 +236,54 @@ bool BlockSchurSolver::eliminate(Block& b, const double* X, double scale, double
   double* coupling = coupling_.data() + b.value_offset;
   double nonfinite = 0;  // sum of 0 * entry: 0 unless an entry is infinite or NaN
   int k = 0;
-  for (int c = 0; c < nc; ++c) {
+  const auto couple = [&](int c) {
     const double* column = X + core_state(c) * n;
     Vector a;
-    bool nonzero = false;
-    for (int i = 0; i < NB; ++i) {
-      a[i] = scale * column[idx[i]];
-      nonzero |= a[i] != 0;
-    }
-    if (!nonzero) continue;
+    for (int i = 0; i < NB; ++i) a[i] = scale * column[idx[i]];
     const Vector w = inverse * a;
     for (int i = 0; i < NB; ++i) {
       coupling[k * NB + i] = w[i];
       nonfinite += 0 * w[i];
     }
     columns[k++] = c;
+  };
+  if (same_pattern) {
+    for (int kc = 0, count = b.ncols; kc < count; ++kc) couple(columns[kc]);
+  } else {
+    for (int c = 0; c < nc; ++c) {
+      const double* column = X + core_state(c) * n;
+      bool nonzero = false;
+      for (int i = 0; i < NB; ++i) nonzero |= column[idx[i]] != 0;
+      if (nonzero) couple(c);
+    }
+    b.ncols = k;
   }
-  b.ncols = k;
   // A zero A_cb row times an infinite coupling would put NaN into S below.
   if (!(nonfinite == 0)) return false;
 
   // The range of core rows reaching the block (a muscle: every qd row, through M^-1), from the
   // nonzeros of X.
-  int lo = nc, hi = 0;
-  for (int j = 0; j < NB; ++j) {
-    const double* column = X + idx[j] * n;
-    for (int r = 0; r < lo; ++r) {
-      if (column[core_state(r)] != 0) {
-        lo = r;
-        break;
+  if (!same_pattern) {
+    int lo = nc, hi = 0;
+    for (int j = 0; j < NB; ++j) {
+      const double* column = X + idx[j] * n;
+      for (int r = 0; r < lo; ++r) {
+        if (column[core_state(r)] != 0) {
+          lo = r;
+          break;
+        }
+      }
+      for (int r = nc; r > hi; --r) {
+        if (column[core_state(r - 1)] != 0) {
+          hi = r;
+          break;
+        }
       }
     }
-    for (int r = nc; r > hi; --r) {
-      if (column[core_state(r - 1)] != 0) {
-        hi = r;
-        break;
-      }
-    }
+    b.row_begin = lo;
+    b.row_end = std::max(hi, lo);
   }
-  hi = std::max(hi, lo);
-  b.row_begin = lo;
-  b.row_end = hi;
+  const int lo = b.row_begin, hi = b.row_end;
   const int m = hi - lo;
   double* rows = core_rows_.data() + b.value_offset;
   for (int j = 0; j < NB; ++j) {
@@ -311,10 +322,15 @@ bool BlockSchurSolver::factor(Eigen::PartialPivLU<Eigen::MatrixXd>& lu,
   return true;
 }
 
-bool BlockSchurSolver::factorize(const double* X, double scale, double shift) {
+bool BlockSchurSolver::factorize(const double* X, double scale, double shift, bool same_pattern) {
   const long n = size_;
   const int nc = nc_;
-  reduced_ = !p_state_.empty() && kinematic_rows_exact(X, scale, shift);
+  // Cleared until this factorization completes: a failed one leaves no pattern to reuse.
+  same_pattern = same_pattern && pattern_valid_;
+  pattern_valid_ = false;
+  if (!same_pattern) kinematic_pattern_ = false;
+  reduced_ = !p_state_.empty() && kinematic_rows_exact(X, scale, shift, same_pattern);
+  if (!same_pattern && reduced_) kinematic_pattern_ = true;
   double* S = schur_.data();
   for (int c = 0; c < nc; ++c) {
     const double* column = X + core_index(c) * n;
@@ -329,9 +345,11 @@ bool BlockSchurSolver::factorize(const double* X, double scale, double shift) {
   }
   for (Block& b : blocks_) {
     bool ok = false;
-    with_block_size(b.size, [&](auto nb) { ok = eliminate<nb()>(b, X, scale, shift); });
+    with_block_size(b.size,
+                    [&](auto nb) { ok = eliminate<nb()>(b, X, scale, shift, same_pattern); });
     if (!ok) return false;
   }
+  pattern_valid_ = true;
   if (nc == 0) return true;
   if (!reduced_) return factor(lu_, schur_);
 

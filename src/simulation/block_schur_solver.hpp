@@ -47,11 +47,16 @@ class BlockSchurSolver {
   // Factorizes A (column-major, size x size). Entries that couple two different blocks are
   // ignored (they must be zero for the solve to be exact). Returns false if a block or the
   // Schur complement is singular or not finite.
-  bool factorize(const double* A) { return factorize(A, 1.0, 0.0); }
+  bool factorize(const double* A) { return factorize(A, 1.0, 0.0, false); }
   // Factorizes the Newton matrix I - gamma J from J without forming it: each entry it needs is
   // read as -gamma J(i, j), on the diagonal fma(-gamma, J(i, i), 1) (rounded once, where
-  // SUNMatScaleAddI rounds twice).
-  bool factorize_newton(const double* J, double gamma) { return factorize(J, -gamma, 1.0); }
+  // SUNMatScaleAddI rounds twice). `same_jacobian`: J holds the same values as at the last
+  // successful factorization, whose nonzero pattern (the core columns and rows each block
+  // reaches, the kinematic rows' check) is then reused: CVODE refactors for a new gamma about
+  // ten times per Jacobian.
+  bool factorize_newton(const double* J, double gamma, bool same_jacobian = false) {
+    return factorize(J, -gamma, 1.0, same_jacobian);
+  }
   // Solves A x = b in place (after a successful factorize).
   void solve(double* b);
 
@@ -76,15 +81,16 @@ class BlockSchurSolver {
     std::array<double, kMaxBlockSize> local{};  // A_bb^-1 b_b during a solve
   };
 
-  // The factorization of M = scale X + shift I, reading X.
-  bool factorize(const double* X, double scale, double shift);
+  // The factorization of M = scale X + shift I, reading X; with `same_pattern`, X's nonzero
+  // pattern is that of the last successful call.
+  bool factorize(const double* X, double scale, double shift, bool same_pattern);
   template <int NB>
-  bool eliminate(Block& b, const double* X, double scale, double shift);
+  bool eliminate(Block& b, const double* X, double scale, double shift, bool same_pattern);
   template <int NB>
   void forward(Block& b, const double* x);
   template <int NB>
   void backward(const Block& b, double* x) const;
-  bool kinematic_rows_exact(const double* X, double scale, double shift);
+  bool kinematic_rows_exact(const double* X, double scale, double shift, bool same_pattern);
   bool factor(Eigen::PartialPivLU<Eigen::MatrixXd>& lu, const Eigen::MatrixXd& matrix);
   long core_index(int c) const { return core_contiguous_ ? core_first_ + c : core_[c]; }
 
@@ -106,6 +112,9 @@ class BlockSchurSolver {
   std::vector<double> g_;
   bool p_contiguous_ = false;  // p_state_ is one range (a hinge model's q)
   bool reduced_ = false;
+  // The last factorization completed, so its pattern (Block::columns, rows) can be reused;
+  // and whether its X's kinematic rows had exactly the declared nonzeros.
+  bool pattern_valid_ = false, kinematic_pattern_ = false;
   Eigen::MatrixXd reduced_matrix_, schur_rp_;  // W and S_rp
   Eigen::PartialPivLU<Eigen::MatrixXd> reduced_lu_;
   Eigen::VectorXd reduced_rhs_, reduced_solution_;

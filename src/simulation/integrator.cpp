@@ -92,6 +92,7 @@ struct Integrator::Impl {
   // no copy), and the gamma of the Newton matrix I - gamma J of the last setup.
   Eigen::MatrixXd jacobian_matrix;
   bool have_jacobian = false;
+  bool jacobian_factored = false;  // the Schur solver has factored with this J (its pattern)
   double newton_gamma = 0;
   long jacobian_rhs_evaluations = 0;  // right-hand sides inside jacobian.evaluate
   EventSupport events;
@@ -164,7 +165,7 @@ struct Integrator::Impl {
         // switch changes only the pairs' friction terms). Not current: if Newton fails
         // with it, CVODE evaluates a fresh one before it cuts the step.
       } else if (!jok || !self.have_jacobian) {
-        self.have_jacobian = false;  // until the evaluation completes
+        self.have_jacobian = self.jacobian_factored = false;  // until the evaluation completes
         self.jacobian_rhs_evaluations += self.jacobian.evaluate(
             t, N_VGetArrayPointer(y), N_VGetArrayPointer(fy), self.jacobian_matrix.data());
         self.have_jacobian = true;
@@ -191,10 +192,12 @@ struct Integrator::Impl {
   // CVODE formed.
   static int schur_setup(SUNLinearSolver solver, SUNMatrix A) {
     Impl& self = *static_cast<Impl*>(solver->content);
-    const bool ok = self.structured_jacobian() ? self.schur->factorize_newton(
-                                                     self.jacobian_matrix.data(), self.newton_gamma)
-                                               : self.schur->factorize(SUNDenseMatrix_Data(A));
-    return ok ? SUNLS_SUCCESS : SUNLS_LUFACT_FAIL;  // recoverable: CVODE retries a smaller step
+    if (!self.structured_jacobian())
+      return self.schur->factorize(SUNDenseMatrix_Data(A)) ? SUNLS_SUCCESS : SUNLS_LUFACT_FAIL;
+    self.jacobian_factored = self.schur->factorize_newton(
+        self.jacobian_matrix.data(), self.newton_gamma, self.jacobian_factored);
+    // Recoverable: CVODE retries with a smaller step.
+    return self.jacobian_factored ? SUNLS_SUCCESS : SUNLS_LUFACT_FAIL;
   }
   static int schur_solve(SUNLinearSolver solver, SUNMatrix, N_Vector x, N_Vector b, realtype) {
     N_VScale(1.0, b, x);
@@ -309,7 +312,7 @@ void Integrator::reset(double t0, const Eigen::Ref<const Eigen::VectorXd>& y0) {
   s.before_restart = IntegratorStats{};
   s.events_located = 0;
   s.switch_pending = false;
-  s.reuse_jacobian_once = s.have_jacobian = false;
+  s.reuse_jacobian_once = s.have_jacobian = s.jacobian_factored = false;
   if (s.cvode() && s.structured_jacobian()) s.jacobian_matrix.resize(s.size, s.size);
   s.y = N_VNew_Serial(s.size, s.context);
   install_fast_serial_ops(s.y);  // the integrators' work vectors are clones of y

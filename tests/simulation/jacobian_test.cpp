@@ -557,6 +557,20 @@ TEST(BlockSchurSolver, NewtonMatricesMatchDenseLu) {
       Eigen::VectorXd from_formed = b;
       solver.solve(from_formed.data());
       EXPECT_EQ((from_jacobian - from_formed).cwiseAbs().maxCoeff(), 0.0) << what.str();
+      // Refactoring the same J for another gamma (as CVODE does between Jacobians) reuses the
+      // pattern found for the first: the same answer, to the bit, as a fresh factorization.
+      BlockSchurSolver fresh(n, structured.local_blocks(), pairs);
+      ASSERT_TRUE(solver.factorize_newton(J.data(), g));
+      for (const double g2 : {g / 3, 2 * g}) {
+        ASSERT_TRUE(solver.factorize_newton(J.data(), g2, true));
+        ASSERT_TRUE(fresh.factorize_newton(J.data(), g2));
+        EXPECT_EQ(solver.reduced(), fresh.reduced());
+        Eigen::VectorXd reused_solution = b, fresh_solution = b;
+        solver.solve(reused_solution.data());
+        fresh.solve(fresh_solution.data());
+        EXPECT_EQ((reused_solution - fresh_solution).cwiseAbs().maxCoeff(), 0.0)
+            << what.str() << ", g2 " << g2;
+      }
       // The q rows with a rounding-level error, as a difference quotient of CVODE's gives them.
       Eigen::MatrixXd inexact = A;
       inexact(pairs[0].first, pairs[0].first) += std::numeric_limits<double>::epsilon();
