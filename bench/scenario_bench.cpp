@@ -192,7 +192,7 @@ BENCHMARK(BM_BrakingStage)->DenseRange(kKinematics, kWhole);
 // The implicit integrator's Newton algebra per call, on the braking-passive states: the
 // structured Jacobian (its right-hand sides included), the block-Schur factorization of the
 // Newton matrix I - gamma J (gamma = 1 ms, a typical BDF step), and one solve with it.
-enum NewtonPart { kJacobian, kFactorize, kSolve };
+enum NewtonPart { kJacobian, kFactorize, kRefactorize, kSolve };
 
 void BM_BrakingNewtonAlgebra(benchmark::State& state) {
   const BrakingStates& b = braking_states();
@@ -200,7 +200,7 @@ void BM_BrakingNewtonAlgebra(benchmark::State& state) {
   const ContactModel& contacts = b.loaded.scenario.contacts;
   const NewtonPart part = static_cast<NewtonPart>(state.range(0));
   static const char* const kNames[] = {"structured Jacobian", "Schur factorization of I - gJ",
-                                       "Schur solve"};
+                                       "Schur refactorization, same J, new g", "Schur solve"};
   state.SetLabel(kNames[part]);
   ContactData contact_data(contacts);
   const RhsOptions options = b.rhs_options(contact_data);
@@ -218,15 +218,17 @@ void BM_BrakingNewtonAlgebra(benchmark::State& state) {
     evaluate_rhs_same_positions(model, data, options, t, y, ydot);
   };
   const auto open_loop = [](double, VecX& u) { u.setConstant(0.01); };
-  // Per state: J and the Newton matrix, prepared outside the timed loop for the later parts.
-  std::vector<Eigen::MatrixXd> newton(b.y.size(), Eigen::MatrixXd(n, n));
+  // Per state: J, prepared outside the timed loop for the later parts, whose Newton matrix
+  // I - g J the solver reads from J (as the integrator has it factor them).
+  std::vector<Eigen::MatrixXd> jacobians(b.y.size(), Eigen::MatrixXd(n, n));
   Eigen::MatrixXd J(n, n);
   VecX ydot(n), rhs_vector = VecX::Ones(n), x(n);
   for (size_t i = 0; i < b.y.size(); ++i) {
     rhs(b.t[i], b.y[i].data(), ydot.data());
-    jacobian.evaluate(data, rhs, open_loop, b.t[i], b.y[i].data(), J.data());
-    newton[i] = Eigen::MatrixXd::Identity(n, n) - 1e-3 * J;
+    jacobian.evaluate(data, rhs, open_loop, b.t[i], b.y[i].data(), jacobians[i].data());
   }
+  constexpr double g = 1e-3;
+  if (part == kSolve) solver.factorize_newton(jacobians[0].data(), g);
   size_t i = 0;
   long rhs_calls = 0;
   for (auto _ : state) {
@@ -236,14 +238,17 @@ void BM_BrakingNewtonAlgebra(benchmark::State& state) {
                                        same_positions_rhs);  // as Simulation does
         benchmark::DoNotOptimize(J.data());
         break;
-      case kFactorize:
-        benchmark::DoNotOptimize(solver.factorize(newton[i].data()));
+      case kFactorize:  // a new J: its nonzero pattern is found
+        benchmark::DoNotOptimize(solver.factorize_newton(jacobians[i].data(), g));
         break;
-      case kSolve:
+      case kRefactorize:  // CVODE's refactorizations between Jacobians: the pattern reused
         state.PauseTiming();
-        solver.factorize(newton[i].data());
-        x = rhs_vector;
+        solver.factorize_newton(jacobians[i].data(), g);
         state.ResumeTiming();
+        benchmark::DoNotOptimize(solver.factorize_newton(jacobians[i].data(), 1.3 * g, true));
+        break;
+      case kSolve:  // with the factorization of the first state (pausing costs as much)
+        x = rhs_vector;
         solver.solve(x.data());
         benchmark::DoNotOptimize(x.data());
         break;
