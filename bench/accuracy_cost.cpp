@@ -207,6 +207,14 @@ double median(std::vector<double> v) {
   return n == 0 ? NAN : n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
+// The own setting rerun with its tolerances multiplied by 1 + k 1e-8 (k = 0 .. K-1): how much
+// of a difference between single runs is luck. CVODE's discrete decisions (step-size changes,
+// Jacobian and matrix updates, order) turn rounding-level differences into different step
+// sequences.
+struct Spread {
+  std::vector<double> factors, steps, rhs, errors, cpus;  // complete runs only
+};
+
 struct ScenarioRun {
   std::string name, file;
   IntegratorSettings reference_settings;
@@ -214,6 +222,7 @@ struct ScenarioRun {
   Reference reference;
   std::string cache_file;
   std::vector<Result> results;
+  Spread spread;
 };
 
 std::vector<Candidate> candidates(const Scenario& s, const IntegratorSettings& reference,
@@ -324,6 +333,19 @@ void write_csv(const std::string& file, const std::vector<ScenarioRun>& runs) {
   }
 }
 
+void write_spread_csv(const std::string& file, const std::vector<ScenarioRun>& runs) {
+  std::ofstream out(file);
+  out.precision(10);
+  out << "scenario,tolerance_factor,steps,rhs,max_error_rad,cpu_ms\n";
+  for (const ScenarioRun& sr : runs) {
+    const Spread& sp = sr.spread;
+    for (size_t k = 0; k < sp.steps.size(); ++k) {
+      out << sr.name << "," << sp.factors[k] << "," << sp.steps[k] << "," << sp.rhs[k] << ","
+          << sp.errors[k] << "," << sp.cpus[k] << "\n";
+    }
+  }
+}
+
 std::string sci(double v) {
   if (std::isnan(v)) return "–";
   if (std::isinf(v)) return "∞";
@@ -337,6 +359,13 @@ const Result* cheapest_within(const std::vector<Result>& results, double bound) 
     if (r.complete && r.max_error <= bound && (!best || r.cpu < best->cpu)) best = &r;
   }
   return best;
+}
+
+// "min–max (median m)" of a sample.
+std::string range(const std::vector<double>& v, const char* fmt) {
+  if (v.empty()) return "–";
+  const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
+  return format(fmt, *lo) + "–" + format(fmt, *hi) + " (median " + format(fmt, median(v)) + ")";
 }
 
 void write_markdown(const std::string& file, const std::vector<ScenarioRun>& runs,
@@ -406,6 +435,19 @@ void write_markdown(const std::string& file, const std::vector<ScenarioRun>& run
       }
       out << "\n";
     }
+    const Spread& sp = sr.spread;
+    if (sp.steps.size() > 1) {
+      std::vector<double> errors_e6;
+      for (double e : sp.errors) errors_e6.push_back(1e6 * e);
+      out << "Run-to-run spread of the own setting: " << sp.steps.size()
+          << " runs with rtol and atol multiplied by 1 + k·1e-8 (k = 0 … " << sp.steps.size() - 1
+          << "): steps " << range(sp.steps, "%.0f") << ", right-hand sides "
+          << range(sp.rhs, "%.0f") << ", max error " << range(errors_e6, "%.3g") << " µrad, CPU "
+          << range(sp.cpus, "%.1f")
+          << " ms. Differences between single runs of nearby settings within this spread are "
+             "luck: CVODE's discrete decisions (step-size changes, Jacobian and matrix updates, "
+             "order) turn rounding-level differences into different step sequences.\n\n";
+    }
   }
 }
 
@@ -438,6 +480,7 @@ int run(int argc, char** argv) {
   long max_steps = 20000;
   std::string rtol_list = "1e-3,1e-4,1e-5,1e-6,1e-7,1e-8";
   std::string step_list = "2e-4,1e-4,5e-5,2e-5,1e-5";
+  int spread_runs = 8;
   bool regenerate = false, plot = false, quick = false, reference_only = false;
   std::vector<std::string> reference_overrides;
   app.add_option("-s,--scenario", scenario_args,
@@ -463,6 +506,10 @@ int run(int argc, char** argv) {
   app.add_option("--max-steps", max_steps,
                  "a candidate fails after this many internal steps between two output rows "
                  "(CVODE at tight tolerances crawls through braking's contact switches)")
+      ->capture_default_str();
+  app.add_option("--spread", spread_runs,
+                 "reruns of the own setting with tolerances times 1 + k 1e-8 (the run-to-run "
+                 "spread of step counts and error); 0 or 1: none")
       ->capture_default_str();
   app.add_flag("--quick", quick, "one timed run per setting (for development)");
   app.add_flag("--regenerate", regenerate, "recompute the references even if cached");
@@ -627,12 +674,38 @@ int run(int argc, char** argv) {
       sr.results.push_back(std::move(r));
     }
     mark_pareto(sr.results);
+    for (int k = 0; spread_runs > 1 && k < spread_runs; ++k) {
+      IntegratorSettings settings = list.front().settings;
+      const double factor = 1 + 1e-8 * k;
+      settings.rtol *= factor;
+      settings.atol *= factor;
+      for (double& a : settings.atol_per_state) a *= factor;
+      RunSummary summary;
+      const double cpu0 = cpu_seconds();
+      const Angles angles = run_angles(sr.loaded, settings, summary);
+      const double cpu = cpu_seconds() - cpu0;
+      if (!summary.complete) {
+        std::printf("[%s spread %d] failed: %s\n", sr.name.c_str(), k, summary.error.c_str());
+        continue;
+      }
+      Result r;
+      compare(angles, sr.reference, sr.loaded.scenario.output_rate, r);
+      sr.spread.factors.push_back(factor);
+      sr.spread.steps.push_back(static_cast<double>(summary.steps));
+      sr.spread.rhs.push_back(static_cast<double>(summary.rhs_evaluations));
+      sr.spread.errors.push_back(r.max_error);
+      sr.spread.cpus.push_back(1e3 * cpu);
+      std::printf("[%s spread %d/%d] tolerances x (1 + %.0e): %ld steps, %ld rhs, %s rad\n",
+                  sr.name.c_str(), k + 1, spread_runs, factor - 1, summary.steps,
+                  summary.rhs_evaluations, sci(r.max_error).c_str());
+    }
   }
 
   fs::create_directories(out_dir);
   const std::string csv = (fs::path(out_dir) / "accuracy_cost.csv").string();
   const std::string md = (fs::path(out_dir) / "accuracy_cost.md").string();
   write_csv(csv, runs);
+  write_spread_csv((fs::path(out_dir) / "accuracy_spread.csv").string(), runs);
   write_markdown(md, runs, repetitions);
   std::printf("wrote %s and %s (%.0f s)\n", csv.c_str(), md.c_str(), seconds_since(start));
   if (plot) {
