@@ -739,6 +739,23 @@ TEST(StructuredJacobian, ArmFlexionConvergesToTheReference) {
     EXPECT_LT(error, previous);
     previous = error;
     std::printf("structured + Schur at %g: max |q - q_ref| = %.3g rad\n", tol, error);
+    // The structured Jacobian with the dense LU: the integrator forms I - gamma J itself. A
+    // wrong Newton matrix costs iterations, not accuracy: 1.5 per step when written, 2.3 to
+    // 2.7 with the sign of gamma J flipped.
+    IntegratorSettings dense = s;
+    dense.linear_solver = LinearSolverKind::dense;
+    IntegratorStats dense_stats;
+    const double dense_error =
+        test::max_difference(test::run_case(c, dense, &dense_stats), reference);
+    EXPECT_LT(dense_error, 1e3 * tol);
+    EXPECT_GT(dense_stats.jacobian_evaluations, 0);
+    const double iterations_per_step = static_cast<double>(dense_stats.nonlinear_iterations) /
+                                       static_cast<double>(dense_stats.steps);
+    EXPECT_LT(iterations_per_step, 2.0);
+    std::printf(
+        "structured + dense LU at %g: max |q - q_ref| = %.3g rad, %.2f Newton "
+        "iterations per step\n",
+        tol, dense_error, iterations_per_step);
   }
   IntegratorSettings fast;
   fast.rtol = 1e-5;
