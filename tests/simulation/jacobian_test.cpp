@@ -734,14 +734,22 @@ TEST(StructuredJacobian, ArmFlexionConvergesToTheReference) {
   for (double tol : {1e-6, 1e-8}) {
     IntegratorSettings s;
     s.rtol = s.atol = tol;
-    const double error = test::max_difference(test::run_case(c, s), reference);
+    IntegratorStats stats;
+    const double error = test::max_difference(test::run_case(c, s, &stats), reference);
     EXPECT_LT(error, 1e3 * tol);
     EXPECT_LT(error, previous);
     previous = error;
-    std::printf("structured + Schur at %g: max |q - q_ref| = %.3g rad\n", tol, error);
-    // The structured Jacobian with the dense LU: the integrator forms I - gamma J itself. A
-    // wrong Newton matrix costs iterations, not accuracy: 1.5 per step when written, 2.3 to
+    // A wrong Newton matrix costs iterations, not accuracy: 1.5 per step when written, 2.3 to
     // 2.7 with the sign of gamma J flipped.
+    const auto per_step = [](const IntegratorStats& st) {
+      return static_cast<double>(st.nonlinear_iterations) / static_cast<double>(st.steps);
+    };
+    EXPECT_LT(per_step(stats), 2.0);
+    std::printf(
+        "structured + Schur at %g: max |q - q_ref| = %.3g rad, %.2f Newton iterations "
+        "per step\n",
+        tol, error, per_step(stats));
+    // The structured Jacobian with the dense LU: the integrator forms I - gamma J itself.
     IntegratorSettings dense = s;
     dense.linear_solver = LinearSolverKind::dense;
     IntegratorStats dense_stats;
@@ -749,8 +757,7 @@ TEST(StructuredJacobian, ArmFlexionConvergesToTheReference) {
         test::max_difference(test::run_case(c, dense, &dense_stats), reference);
     EXPECT_LT(dense_error, 1e3 * tol);
     EXPECT_GT(dense_stats.jacobian_evaluations, 0);
-    const double iterations_per_step = static_cast<double>(dense_stats.nonlinear_iterations) /
-                                       static_cast<double>(dense_stats.steps);
+    const double iterations_per_step = per_step(dense_stats);
     EXPECT_LT(iterations_per_step, 2.0);
     std::printf(
         "structured + dense LU at %g: max |q - q_ref| = %.3g rad, %.2f Newton "
