@@ -165,11 +165,11 @@ BlockSchurSolver::BlockSchurSolver(int size, const std::vector<std::vector<int>>
   }
 }
 
-// Row p of M = scale X + shift I (diagonal entries fma(scale, x, shift), rounded once) is e_p - g
-// e_v for every pair, g = -M(p, v): M(p, p) == 1 and no other nonzero of X in the p rows than X(p,
-// p) and X(p, v) (scale != 0; an entry of X that scale underflows to 0 only makes the test
-// stricter). Counting the nonzeros of the p rows column by column reads X contiguously (the p rows
-// of a hinge model are one range).
+// Row p of M = scale X + shift I (diagonal entries fma(scale, x, shift), rounded once) is
+// e_p - g e_v for every pair, g = -M(p, v): M(p, p) == 1, and X has no other nonzero in the p
+// rows than X(p, p) and X(p, v) (scale != 0; an entry of X that scale underflows to 0 only
+// makes the test stricter). Counting the nonzeros of the p rows column by column reads X
+// contiguously (the p rows of a hinge model are one range).
 bool BlockSchurSolver::kinematic_rows_exact(const double* X, double scale, double shift,
                                             bool same_pattern) {
   const long n = size_;

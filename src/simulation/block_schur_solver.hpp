@@ -50,10 +50,10 @@ class BlockSchurSolver {
   bool factorize(const double* A) { return factorize(A, 1.0, 0.0, false); }
   // Factorizes the Newton matrix I - gamma J from J without forming it: each entry it needs is
   // read as -gamma J(i, j), on the diagonal fma(-gamma, J(i, i), 1) (rounded once, where
-  // SUNMatScaleAddI rounds twice). `same_jacobian`: J holds the same values as at the last
-  // successful factorization, whose nonzero pattern (the core columns and rows each block
-  // reaches, the kinematic rows' check) is then reused: CVODE refactors for a new gamma about
-  // ten times per Jacobian.
+  // SUNMatScaleAddI rounds twice). `same_jacobian`: the last successful factorization was
+  // factorize_newton of a J with the same values, and its nonzero pattern (the core columns
+  // and rows each block reaches, the kinematic rows' check) is reused; CVODE refactors for a
+  // new gamma about ten times per Jacobian. (After a failed one the pattern is found again.)
   bool factorize_newton(const double* J, double gamma, bool same_jacobian = false) {
     return factorize(J, -gamma, 1.0, same_jacobian);
   }
