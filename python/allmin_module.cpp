@@ -1002,12 +1002,7 @@ PYBIND11_MODULE(_allmin, m) {
           py::arg("t"), "advance to time t; returns the state")
       .def(
           "set_breakpoints",
-          [](Simulation& sim, const std::vector<double>& times) {
-            for (double t : times) {
-              if (!std::isfinite(t)) throw py::value_error("breakpoints must be finite");
-            }
-            sim.set_breakpoints(times);
-          },
+          [](Simulation& sim, const std::vector<double>& times) { sim.set_breakpoints(times); },
           py::arg("times"),
           "times [s] at which the integrator must stop rather than step across, e.g. where "
           "you will change the excitation or where an input has a kink: the integrator then "

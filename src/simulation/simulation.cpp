@@ -215,6 +215,12 @@ const Eigen::VectorXd& Simulation::step(double dt) {
 }
 
 void Simulation::set_breakpoints(std::vector<double> times) {
+  for (const double t : times) {
+    // (NaN would also break the sort below.)
+    if (!std::isfinite(t))
+      throw std::invalid_argument("set_breakpoints: a time is " + std::to_string(t) +
+                                  ", breakpoints must be finite");
+  }
   std::sort(times.begin(), times.end());
   times.erase(std::unique(times.begin(), times.end()), times.end());
   times.erase(times.begin(), std::upper_bound(times.begin(), times.end(), 0.0));

@@ -45,7 +45,8 @@ class Simulation {
   // Times where an input (stimulation, vehicle motion, loads) has a kink: advance_to stops the
   // integrator at each one it passes, so that no step straddles a kink (a step across one is
   // accurate only to first order in its distance from the step's ends, whatever the
-  // tolerance). Any order; duplicates and times <= 0 are ignored.
+  // tolerance). Any order; duplicates and times <= 0 are ignored; a non-finite time throws
+  // std::invalid_argument.
   void set_breakpoints(std::vector<double> times);
 
   double time() const { return time_; }

@@ -17,6 +17,7 @@
 #include <memory>
 #include <random>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <utility>
 
@@ -696,6 +697,22 @@ TEST(StructuredJacobian, BrakingAgreesWithDifferenceQuotients) {
   std::printf("braking: max |q_structured - q_dq| = %.3g rad; rhs %ld vs %ld; %.3g vs %.3g s\n",
               difference, structured_run.rhs_evaluations, old_run.rhs_evaluations,
               structured_run.wall_time, old_run.wall_time);
+}
+
+// Breakpoints must be finite (a NaN would also break their sort): an error saying so.
+TEST(Simulation, NonFiniteBreakpointIsAnError) {
+  const test::SimulationCase c = test::arm_flexion_case();
+  Simulation sim(c.model);
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  for (const double bad : {std::numeric_limits<double>::quiet_NaN(), inf, -inf}) {
+    try {
+      sim.set_breakpoints({0.1, bad});
+      ADD_FAILURE() << "no error for " << bad;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("breakpoints must be finite"), std::string::npos)
+          << e.what();
+    }
+  }
 }
 
 // The Jacobian interval reaches CVODE: with at most 5 steps between Jacobians nearly every
