@@ -93,10 +93,20 @@ void validate_contacts(const Model& model, ContactModel& contacts) {
 
 namespace {
 
-// The plane's frame in the world: the identity, or the vehicle frame of a prescribed root.
-Transform plane_frame(const Model& model, const Data& data, const ContactPlane& plane) {
-  return plane.frame == PlaneFrame::vehicle ? vehicle_pose(model, data) : Transform{};
-}
+// The planes' frames in the world: the identity, or the vehicle frame of a prescribed root
+// (computed once per call for all the vehicle's planes).
+class PlaneFrames {
+ public:
+  PlaneFrames(const Model& model, const Data& data)
+      : vehicle_(model.root_mode == RootMode::prescribed ? vehicle_pose(model, data)
+                                                         : Transform{}) {}
+  const Transform& operator()(const ContactPlane& plane) const {
+    return plane.frame == PlaneFrame::vehicle ? vehicle_ : world_;
+  }
+
+ private:
+  Transform vehicle_, world_;
+};
 
 // The velocity of the plane frame's material point at world point p.
 Vec3 plane_frame_velocity(const Data& data, const ContactPlane& plane, const Vec3& p) {
@@ -121,16 +131,15 @@ double power(double d, double n) {
   return n == 1.5 ? d * std::sqrt(d) : std::pow(d, n);
 }
 
-const Transform kWorldFrame{};
-
 }  // namespace
 
 void initial_anchors(const Model& model, const ContactModel& contacts, const Data& data,
                      double* anchors) {
+  const PlaneFrames plane_frame(model, data);
   for (size_t i = 0; i < contacts.pairs.size(); ++i) {
     const ContactPair& pair = contacts.pairs[i];
     const ContactPlane& plane = contacts.planes[pair.plane];
-    const Transform frame = plane_frame(model, data, plane);
+    const Transform& frame = plane_frame(plane);
     const Vec3 n = frame.R * plane.normal;
     // The contact point in the plane's frame, projected onto the plane.
     const Vec3 p =
@@ -141,16 +150,14 @@ void initial_anchors(const Model& model, const ContactModel& contacts, const Dat
 
 void contact_forces(const Model& model, const ContactModel& contacts, Data& data, ContactData& out,
                     const double* anchors, double* anchor_rates) {
-  // The vehicle frame once for all its planes.
-  const bool vehicle = model.root_mode == RootMode::prescribed;
-  const Transform vehicle_frame = vehicle ? vehicle_pose(model, data) : Transform{};
+  const PlaneFrames plane_frame(model, data);
   for (size_t i = 0; i < contacts.pairs.size(); ++i) {
     const ContactPair& pair = contacts.pairs[i];
     const ContactSphere& sphere = contacts.spheres[pair.sphere];
     const ContactPlane& plane = contacts.planes[pair.plane];
     const ContactLaw& law = pair.law;
     // World quantities; the anchor and its rate live in the plane's frame.
-    const Transform& frame = plane.frame == PlaneFrame::vehicle ? vehicle_frame : kWorldFrame;
+    const Transform& frame = plane_frame(plane);
     const Vec3 n = frame.R * plane.normal;
     const Vec3 p = contact_point(data, sphere, n);
     const Vec3 v = point_velocity(data, sphere.body, p) - plane_frame_velocity(data, plane, p);

@@ -23,6 +23,17 @@ StateLayout state_layout(const Model& model, const RhsOptions& options) {
 
 namespace {
 
+// Kinematics, of the moving root frame first where prescribed; `positions` false keeps the
+// poses (they depend on q and t alone).
+void kinematics_stage(const Model& model, Data& data, const RhsOptions& options, double t,
+                      const ConstMap& q, const ConstMap& qd, bool positions) {
+  if (positions) {
+    if (options.root_motion) options.root_motion->apply(t, data);
+    kinematics_position(model, data, q);
+  }
+  kinematics_velocity(model, data, qd);
+}
+
 // The stages in order; `positions` false skips those that depend on q alone (and t).
 void evaluate_stages(const Model& model, Data& data, const RhsOptions& options, double t,
                      const double* y, double* ydot, bool positions) {
@@ -30,12 +41,7 @@ void evaluate_stages(const Model& model, Data& data, const RhsOptions& options, 
   const ConstMap q(y + layout.q, model.nq), qd(y + layout.qd, model.nv);
   const int nm = model.nmuscle();
 
-  // Kinematics (of the moving root frame first, where prescribed).
-  if (positions) {
-    if (options.root_motion) options.root_motion->apply(t, data);
-    kinematics_position(model, data, q);
-  }
-  kinematics_velocity(model, data, qd);
+  kinematics_stage(model, data, options, t, q, qd, positions);
 
   // Muscle paths and moment arms, then the muscles and their activation.
   VecX& tau = data.generalized_force;
@@ -108,9 +114,8 @@ void evaluate_rhs_same_positions(const Model& model, Data& data, const RhsOption
 void evaluate_friction_switch_margins(const Model& model, Data& data, const RhsOptions& options,
                                       double t, const double* y, double* anchor_rates, double* g) {
   const StateLayout layout = state_layout(model, options);
-  if (options.root_motion) options.root_motion->apply(t, data);
-  kinematics_position(model, data, ConstMap(y + layout.q, model.nq));
-  kinematics_velocity(model, data, ConstMap(y + layout.qd, model.nv));
+  kinematics_stage(model, data, options, t, ConstMap(y + layout.q, model.nq),
+                   ConstMap(y + layout.qd, model.nv), true);
   data.body_applied_wrench = data.body_external_wrench;  // contact_forces adds to it
   contact_forces(model, *options.contacts, data, *options.contact_data, y + layout.contact,
                  anchor_rates);
