@@ -52,8 +52,9 @@ struct IntegratorSettings {
   int max_order = 0;
   // cvode_bdf: the most steps between two Jacobian evaluations (CVODE's msbj; 0 = CVODE's 51).
   // Newton converges in about 1.2 iterations per step on the examples, so the Jacobian can
-  // be older: 100 took 0.82-1.00x the right-hand sides of 51 on all six example scenarios,
-  // where 200 took up to 1.7x the steps (docs/simulation.md).
+  // be older: over 12 runs each, 100 against 51 cost 7-11 % less on the three examples with
+  // contacts and 3-9 % more on the other three; 200 took 1.2x the steps on relaxed-sitting
+  // (docs/simulation.md).
   int jacobian_interval = 100;
   JacobianMethod jacobian = JacobianMethod::structured;
   LinearSolverKind linear_solver = LinearSolverKind::schur;
