@@ -492,7 +492,7 @@ class ModelCompiler {
   // The segments of a path of fixed via points, with the DoFs between their bodies (the same
   // walk to the common ancestor as muscle_path.cpp does for paths with ellipses).
   void compile_fixed_segments(int first, int count) {
-    model_.muscle_segadr.push_back(static_cast<int>(model_.segment_start.size()));
+    model_.muscle_segadr.push_back(static_cast<int>(model_.segments.size()));
     const auto begin = model_.path_points.begin() + first;
     const bool fixed =
         std::all_of(begin, begin + count, [](const PathPoint& p) { return p.is_fixed(); });
@@ -506,22 +506,23 @@ class ModelCompiler {
         continue;
       }
       ++segments;
-      model_.segment_start.push_back(i);
-      model_.segment_end.push_back(i + 1);
-      model_.segment_dofadr.push_back(static_cast<int>(model_.segment_dof.size()));
+      PathSegment segment{start.body,
+                          end.body,
+                          start.center,
+                          end.center,
+                          static_cast<int>(model_.segment_dofs.size()),
+                          0};
       int a = start.body, b = end.body;
-      int n = 0;
       while (a != b) {
         const bool from_start = depth_of(a) >= depth_of(b);
         int& body = from_start ? a : b;
         const int joint = model_.body_joint[body];
-        for (int k = 0; k < model_.joint_dofnum[joint]; ++k, ++n) {
-          model_.segment_dof.push_back(model_.joint_dofadr[joint] + k);
-          model_.segment_dof_at_end.push_back(!from_start);
+        for (int k = 0; k < model_.joint_dofnum[joint]; ++k, ++segment.dof_count) {
+          model_.segment_dofs.push_back({model_.joint_dofadr[joint] + k, !from_start});
         }
         body = model_.body_parent[body];
       }
-      model_.segment_dofnum.push_back(n);
+      model_.segments.push_back(segment);
     }
     model_.muscle_segnum.push_back(segments);
     model_.muscle_rigid_length.push_back(rigid_length);

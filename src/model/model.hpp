@@ -76,6 +76,21 @@ struct PathPoint {
   bool is_fixed() const { return half_axes.x() == 0 && half_axes.y() == 0; }
 };
 
+// A segment of a fixed path between points on two different bodies, copied out of
+// path_points so that the hot loop reads one contiguous record per segment.
+struct PathSegment {
+  int start_body = -1, end_body = -1;
+  Vec3 start = Vec3::Zero(), end = Vec3::Zero();  // in the bodies' frames
+  int dof_first = 0, dof_count = 0;               // into Model::segment_dofs
+};
+
+// A DoF on the tree path between a segment's two bodies: it moves the end point (at_end) or
+// the start point.
+struct SegmentDof {
+  int dof = -1;
+  bool at_end = false;
+};
+
 struct Model {
   std::string name;
   std::string source_file;  // the file it was loaded from
@@ -152,11 +167,9 @@ struct Model {
   // segments depend on which ellipses deflect (see muscles/muscle_path.cpp).
   std::vector<char> muscle_fixed_path;
   std::vector<double> muscle_rigid_length;
-  std::vector<int> muscle_segadr, muscle_segnum;    // into segment_*
-  std::vector<int> segment_start, segment_end;      // path point ids
-  std::vector<int> segment_dofadr, segment_dofnum;  // into segment_dof, segment_dof_at_end
-  std::vector<int> segment_dof;
-  std::vector<char> segment_dof_at_end;
+  std::vector<int> muscle_segadr, muscle_segnum;  // into segments
+  std::vector<PathSegment> segments;
+  std::vector<SegmentDof> segment_dofs;
   ActivationParameters activation;
 
   int nbody() const { return static_cast<int>(body_names.size()); }

@@ -125,25 +125,25 @@ void add_segment(const Model& model, const Data& data, int i, int j, double& len
 // column [w; v_O]) moving point p along e is e . (v_O + w x p) = e . v_O + w . (p x e).
 void fixed_path(const Model& model, Data& data, int m, double* moment_arm) {
   double length = model.muscle_rigid_length[m];
-  const int first = model.muscle_segadr[m];
-  for (int s = first; s < first + model.muscle_segnum[m]; ++s) {
-    const PathPoint& start = model.path_points[model.segment_start[s]];
-    const PathPoint& end = model.path_points[model.segment_end[s]];
-    const Vec3 pa = data.body_pose[start.body].apply(start.center);
-    const Vec3 pb = data.body_pose[end.body].apply(end.center);
+  const PathSegment* segment = model.segments.data() + model.muscle_segadr[m];
+  const PathSegment* const end = segment + model.muscle_segnum[m];
+  const SegmentDof* const dofs = model.segment_dofs.data();
+  const Vec6* const motion = data.dof_motion.data();
+  for (; segment != end; ++segment) {
+    const Vec3 pa = data.body_pose[segment->start_body].apply(segment->start);
+    const Vec3 pb = data.body_pose[segment->end_body].apply(segment->end);
     const Vec3 d = pb - pa;
     const double l = d.norm();
     length += l;
-    const int dof_first = model.segment_dofadr[s], dof_count = model.segment_dofnum[s];
-    if (dof_count == 0 || l == 0) continue;  // across a fixed joint, or direction undefined
+    if (segment->dof_count == 0 || l == 0) continue;  // across a fixed joint, or no direction
     const Vec3 e = d / l;
     const Vec3 lever_start = pa.cross(e), lever_end = pb.cross(e);
-    for (int k = dof_first; k < dof_first + dof_count; ++k) {
-      const Vec6& col = data.dof_motion[model.segment_dof[k]];
-      const bool at_end = model.segment_dof_at_end[k];
+    for (const SegmentDof* k = dofs + segment->dof_first;
+         k != dofs + segment->dof_first + segment->dof_count; ++k) {
+      const Vec6& col = motion[k->dof];
       const double rate =
-          e.dot(col.tail<3>()) + col.head<3>().dot(at_end ? lever_end : lever_start);
-      moment_arm[model.segment_dof[k]] += at_end ? rate : -rate;
+          e.dot(col.tail<3>()) + col.head<3>().dot(k->at_end ? lever_end : lever_start);
+      moment_arm[k->dof] += k->at_end ? rate : -rate;
     }
   }
   data.muscle_length[m] = length;
