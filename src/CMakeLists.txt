@@ -16,6 +16,7 @@ add_library(allmin_lib
   multibody/root_motion.cpp
   joint_limits/joint_limits.cpp
   muscles/mtu.cpp
+  muscles/mtu_batch.cpp
   muscles/activation.cpp
   muscles/muscle_path.cpp
   muscles/muscle_forces.cpp

@@ -63,6 +63,7 @@ class ModelCompiler {
     compile_tree();
     for (int b = 0; b < model_.nbody(); ++b) model_.body_depth.push_back(depth_of(b));
     compile_muscles();
+    model_.muscle_constant_arrays = mtu_constant_arrays(model_.muscle_constants);
     return std::move(model_);
   }
 

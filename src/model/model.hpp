@@ -159,6 +159,7 @@ struct Model {
   std::vector<int> muscle_dofadr, muscle_dofnum;
   std::vector<int> muscle_dof;
   std::vector<MtuConstants> muscle_constants;  // derived from muscle_params once
+  MtuConstantArrays muscle_constant_arrays;    // the same, one array per constant
   // Paths of fixed via points only (all half-axes zero, as in the seed) have fixed segments.
   // Those between two points on one body have a constant length, summed once into
   // muscle_rigid_length; the others are listed here, each with the DoFs on the tree path

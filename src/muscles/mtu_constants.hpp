@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cmath>
+#include <vector>
 
 namespace allmin {
 
@@ -19,7 +20,13 @@ class PowerLaw {
     for (int i = 0; i < whole_; ++i) y *= x;
     return y;
   }
+  // The form of the power, for the batched MTU stage (muscles/mtu_batch.cpp), which repeats
+  // the operations above lane by lane.
+  int whole() const { return whole_; }
+  bool half() const { return half_; }
+  bool general() const { return general_; }
   double exponent() const { return nu_; }
+  bool operator==(const PowerLaw& o) const { return nu_ == o.nu_; }
 
  private:
   double nu_ = 1;
@@ -45,5 +52,19 @@ struct MtuConstants {
   double A_rel0 = 0, B_rel0 = 0, S_e = 0, F_e = 0;
   double d_SEmax = 0, R_SE = 0;
 };
+
+// The constants of all MTUs as one array per constant (structure of arrays), for the stage
+// that evaluates four MTUs per instruction (muscles/mtu_batch.hpp). Only built when every MTU
+// has the same four exponents (the standard parameter set does); else `uniform` is false and
+// the stage stays scalar.
+struct MtuConstantArrays {
+  bool uniform = false;
+  PowerLaw pow_asc, pow_des, pow_PEE, pow_SEE;  // shared by all MTUs
+  std::vector<double> F_max, inv_F_max, l_CEopt, inv_l_CEopt, inv_width_asc, inv_width_des;
+  std::vector<double> l_PEE0, K_PEE, l_SEE0, l_SEEnll, K_SEEnl, K_SEEl, dF_SEE0;
+  std::vector<double> A_rel0, B_rel0, S_e, F_e, d_SEmax, R_SE;
+};
+
+MtuConstantArrays mtu_constant_arrays(const std::vector<MtuConstants>& constants);
 
 }  // namespace allmin

@@ -4,6 +4,7 @@ set(ALLMIN_TEST_DEFINITIONS ALLMIN_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/da
 
 add_executable(muscle_tests
   mtu_test.cpp
+  mtu_batch_test.cpp
   activation_test.cpp
   equilibrium_test.cpp
   muscle_path_test.cpp

@@ -1,0 +1,32 @@
+// Four MTUs per instruction: the element laws, the force balance and the activity of
+// muscles/mtu.hpp and muscles/activation.hpp on four lanes at once (an AVX2 register with
+// -march=x86-64-v3), from the structure-of-arrays constants Model::muscle_constant_arrays.
+//
+// Every lane computes what the scalar functions compute, with the same operations in the same
+// order; where the scalar code branches, the lanes compute both sides and select. The results
+// can still differ from the scalar ones by rounding: the compiler may fuse a multiply and an
+// add (FMA) in one and not the other. tests/muscles/mtu_batch_test.cpp compares the two.
+#pragma once
+
+#include "model/model.hpp"
+#include "muscles/mtu.hpp"
+
+namespace allmin {
+
+constexpr int kMtuLanes = 4;
+
+// exponent[i] = isometric_exponent(MTU first + i, l_CE[i]) for i < 4.
+void isometric_exponents_four(const MtuConstantArrays& c, int first, const double* l_CE,
+                              double* exponent);
+
+// a[i] = activity_relative(p, gamma[i], l_CE[i] / l_CEopt of MTU first + i) for i < 4.
+void activities_four(const ActivationParameters& p, const MtuConstantArrays& c, int first,
+                     const double* gamma, const double* l_CE, double* a);
+
+// out[i] = evaluate_mtu_given_isometric(MTU first + i, F_isom[i], l_CE[i], l_MTU[i],
+// dl_MTU[i], a[i]) for i < 4.
+void evaluate_four_mtus(const MtuConstantArrays& c, int first, const double* F_isom,
+                        const double* l_CE, const double* l_MTU, const double* dl_MTU,
+                        const double* a, MtuForces* out);
+
+}  // namespace allmin
