@@ -208,25 +208,31 @@ def test_contact_errors(model, change, message):
 
 
 def test_breakpoints_make_an_excitation_change_exact(model):
-    # An excitation change after advance_to(0.1) takes effect at the integrator's internal time,
-    # which CVODE may have run past 0.1; with 0.1 as a breakpoint it lands there. Reference: a
-    # clean restart at 0.1 after the change. With the breakpoint the runs differ only by their
-    # integration errors (rtol 1e-6: 1.7e-6 rad when written; bound 2e-5); without it by the
-    # overrun times the change's effect (1.4e-3 rad when written).
-    def run(breakpoints, restart):
+    # An excitation change after advance_to(t_change) takes effect at the integrator's internal
+    # time, which CVODE may have run past t_change; with t_change as a breakpoint it lands there.
+    # Reference: a clean restart at t_change after the change. With the breakpoint the runs
+    # differ only by their integration errors (rtol 1e-6: 1.7e-6 rad when written; bound 2e-5);
+    # without it by the overrun times the change's effect (1.4e-3 rad when written, at 0.1 s).
+    # The overrun is wherever CVODE's last step happened to end, anywhere in [0, h): at one
+    # time it can be tiny by chance (1.2e-5 rad at 0.1 s after a rounding-level change of the
+    # muscle stage), so the control takes the largest over three unrelated change times.
+    def run(t_change, breakpoints, restart):
         sim = allmin.Simulation(model)
         if breakpoints:
-            sim.set_breakpoints([0.1])
+            sim.set_breakpoints([t_change])
         sim.reset(sim.rest_state())
         sim.excitation = np.full(len(model.muscle_names), 0.05)
-        sim.advance_to(0.1)
+        sim.advance_to(t_change)
         sim.excitation = np.full(len(model.muscle_names), 0.5)
         if restart:
-            sim.reset(sim.state, t0=0.1)
-        return sim.advance_to(0.2)[:model.nq]
+            sim.reset(sim.state, t0=t_change)
+        return sim.advance_to(t_change + 0.1)[:model.nq]
 
-    reference = run(False, True)
-    assert np.max(np.abs(run(True, False) - reference)) < 2e-5
-    assert np.max(np.abs(run(False, False) - reference)) > 1e-4  # the control: it matters
+    without_breakpoint = []
+    for t_change in (0.1, 0.1037, 0.1171):
+        reference = run(t_change, False, True)
+        assert np.max(np.abs(run(t_change, True, False) - reference)) < 2e-5
+        without_breakpoint.append(np.max(np.abs(run(t_change, False, False) - reference)))
+    assert max(without_breakpoint) > 1e-4, without_breakpoint  # the control: it matters
     with pytest.raises(ValueError, match="finite"):
         allmin.Simulation(model).set_breakpoints([float("nan")])
