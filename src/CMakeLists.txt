@@ -60,6 +60,11 @@ endif()
 # The integrators' vector kernels round exactly as SUNDIALS' own (no fused multiply-add), so
 # replacing them changes no result (simulation/serial_vector_ops.hpp).
 set_source_files_properties(simulation/serial_vector_ops.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+# Without AVX (no x86-64-v3), GCC warns that passing the muscle stage's four-lane vectors by
+# value changes the ABI; they never leave muscles/mtu_batch.cpp (internal linkage).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(muscles/mtu_batch.cpp PROPERTIES COMPILE_OPTIONS -Wno-psabi)
+endif()
 target_compile_definitions(allmin_lib PRIVATE
   ALLMIN_SOURCE_MODEL_DIR="${ALLMIN_SOURCE_MODEL_DIR}"
   ALLMIN_INSTALL_MODEL_DIR="${ALLMIN_INSTALL_MODEL_DIR}")
