@@ -376,17 +376,20 @@ bool BlockSchurSolver::factorize(const double* X, double scale, double shift, bo
 template <int NB>
 void BlockSchurSolver::forward(Block& b, const double* x) {
   const int nc = nc_;
+  std::array<double, NB> local;
   for (int i = 0; i < NB; ++i) {
     double sum = 0;
     for (int j = 0; j < NB; ++j) sum += b.inverse(i, j) * x[b.index[j]];
-    b.local[i] = sum;
+    local[i] = b.local[i] = sum;
   }
-  const double* rows = core_rows_.data() + b.value_offset;
-  double* rhs = core_rhs_.data() + b.row_begin;
+  // A local copy and restrict: stores to rhs cannot change `local` or `rows`, so the row loop
+  // runs four rows per instruction.
+  const double* __restrict rows = core_rows_.data() + b.value_offset;
+  double* __restrict rhs = core_rhs_.data() + b.row_begin;
   const int m = b.row_end - b.row_begin;
   for (int r = 0; r < m; ++r) {
     double sum = 0;
-    for (int j = 0; j < NB; ++j) sum += rows[j * nc + r] * b.local[j];
+    for (int j = 0; j < NB; ++j) sum += rows[j * nc + r] * local[j];
     rhs[r] -= sum;
   }
 }
