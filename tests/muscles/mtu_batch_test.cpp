@@ -15,10 +15,12 @@
 #include <cmath>
 #include <random>
 
+#include "model/data.hpp"
 #include "model/load_model.hpp"
 #include "muscles/activation.hpp"
 #include "muscles/mtu.hpp"
 #include "muscles/mtu_batch.hpp"
+#include "muscles/muscle_forces.hpp"
 
 namespace allmin {
 namespace {
@@ -150,6 +152,39 @@ TEST(MtuBatch, ActivitiesMatchTheScalarOnes) {
     }
     if (rho_model == RhoModel::hatze_1977) {
       EXPECT_GT(saturated, 100);
+    }
+  }
+}
+
+// The stage as the right-hand side calls it: muscle_forces on Data, four lanes at a time, gives
+// each muscle what the scalar functions give it (checks the offsets and the write-back).
+TEST(MtuBatch, MuscleForcesStageMatchesTheScalarFunctions) {
+  const Model& model = bundled();
+  Data data(model);
+  std::mt19937 rng(36);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int sample = 0; sample < 50; ++sample) {
+    for (int m = 0; m < model.nmuscle(); ++m) {
+      const MtuConstants& c = model.muscle_constants[m];
+      data.muscle_lce[m] = c.l_CEopt * (0.5 + unit(rng));
+      data.muscle_length[m] = data.muscle_lce[m] + c.l_SEE0 * (0.98 + 0.08 * unit(rng));
+      data.muscle_velocity[m] = 2 * (unit(rng) - 0.5);
+      data.muscle_gamma[m] = unit(rng);
+    }
+    muscle_forces(model, data);
+    for (int m = 0; m < model.nmuscle(); ++m) {
+      const MtuConstants& c = model.muscle_constants[m];
+      const double a = activity_relative(model.activation, data.muscle_gamma[m],
+                                         data.muscle_lce[m] * c.inv_l_CEopt);
+      const MtuForces s =
+          evaluate_mtu(c, data.muscle_lce[m], data.muscle_length[m], data.muscle_velocity[m], a);
+      // F_isom comes from the batched exp (libmvec, within 4 ulp of std::exp).
+      EXPECT_LE(std::abs(data.muscle_activity[m] - a), kTolerance) << "MTU " << m;
+      EXPECT_LE(std::abs(data.muscle_force[m] - s.F_MTU), kTolerance * c.F_max) << "MTU " << m;
+      EXPECT_LE(std::abs(data.muscle_dlce[m] - s.dl_CE),
+                kTolerance * (c.l_CEopt * c.B_rel0 + std::abs(s.dl_CE)))
+          << "MTU " << m;
+      EXPECT_EQ(data.muscle_mtu[m].branch, s.branch) << "MTU " << m;
     }
   }
 }
