@@ -15,6 +15,8 @@ namespace allmin {
 
 // Derives the constants of one MTU (compile_model stores them in Model::muscle_constants).
 MtuConstants mtu_constants(const MuscleParameters& p);
+// The same constants of all MTUs, one array per constant (Model::muscle_constant_arrays).
+MtuConstantArrays mtu_constant_arrays(const std::vector<MtuConstants>& constants);
 
 // Which solution of the force balance produced dl_CE.
 enum class MtuBranch { concentric, eccentric, no_real_root };

@@ -65,6 +65,4 @@ struct MtuConstantArrays {
   std::vector<double> A_rel0, B_rel0, S_e, F_e, d_SEmax, R_SE;
 };
 
-MtuConstantArrays mtu_constant_arrays(const std::vector<MtuConstants>& constants);
-
 }  // namespace allmin
