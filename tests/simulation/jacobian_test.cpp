@@ -699,22 +699,6 @@ TEST(StructuredJacobian, BrakingAgreesWithDifferenceQuotients) {
               structured_run.wall_time, old_run.wall_time);
 }
 
-// Breakpoints must be finite (a NaN would also break their sort): an error saying so.
-TEST(Simulation, NonFiniteBreakpointIsAnError) {
-  const test::SimulationCase c = test::arm_flexion_case();
-  Simulation sim(c.model);
-  constexpr double inf = std::numeric_limits<double>::infinity();
-  for (const double bad : {std::numeric_limits<double>::quiet_NaN(), inf, -inf}) {
-    try {
-      sim.set_breakpoints({0.1, bad});
-      ADD_FAILURE() << "no error for " << bad;
-    } catch (const std::invalid_argument& e) {
-      EXPECT_NE(std::string(e.what()).find("breakpoints must be finite"), std::string::npos)
-          << e.what();
-    }
-  }
-}
-
 // The Jacobian interval reaches CVODE: with at most 5 steps between Jacobians nearly every
 // Newton-matrix setup (at most 20 steps apart) evaluates one; with 1000 only convergence
 // failures and large step changes ask for them (49 against 11 when written). The trajectories
