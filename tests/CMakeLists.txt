@@ -13,6 +13,13 @@ if(ALLMIN_PYTHON)
     "PYTHONPATH=${ALLMIN_PYTHONPATH};ALLMIN_CLI=$<TARGET_FILE:allmin_cli>;ALLMIN_TEST_DATA=${CMAKE_CURRENT_SOURCE_DIR}/data")
 endif()
 
+# The source tree's rules (docs/architecture.md): every include points down the layers, no
+# source file over 600 lines, no function over 120 (tools/check_structure.py, Universal Ctags).
+find_program(ALLMIN_CTAGS ctags-universal REQUIRED)
+find_program(ALLMIN_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
+add_test(NAME structure COMMAND ${ALLMIN_SYSTEM_PYTHON} ${PROJECT_SOURCE_DIR}/tools/check_structure.py
+                                ${PROJECT_SOURCE_DIR})
+
 # The HTML viewer in Debian's headless Chromium (playwright-core from viewer/node_modules).
 find_program(ALLMIN_NODE node REQUIRED)
 add_test(NAME viewer_browser

@@ -76,7 +76,7 @@ def check_sizes(repo: pathlib.Path, files: list[pathlib.Path]) -> list[str]:
         if lines > MAX_FILE_LINES:
             problems.append(f"{path.relative_to(repo)}: {lines} lines (at most {MAX_FILE_LINES})")
     tags = subprocess.run(
-        ["ctags", "--output-format=json", "--fields=+ne", "--kinds-C++=f", "--kinds-Python=fm",
+        ["ctags-universal", "--output-format=json", "--fields=+ne", "--kinds-C++=f", "--kinds-Python=fm",
          "--languages=C++,Python", "-f", "-", *[str(f) for f in files]],
         check=True, capture_output=True, text=True).stdout
     for line in tags.splitlines():
