@@ -35,8 +35,13 @@ add_library(allmin_lib
   simulation/jacobian.cpp
   simulation/simulation.cpp
   scenario/scenario.cpp
+  scenario/section_helpers.cpp
+  scenario/setup_sections.cpp
+  scenario/stimulation_section.cpp
+  scenario/contacts_section.cpp
   scenario/run.cpp
   scenario/controllers_section.cpp
+  io/csv.cpp
   viewer/results_folder.cpp
   viewer/viewer_page.cpp
   export/export_common.cpp

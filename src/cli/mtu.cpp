@@ -20,8 +20,9 @@
 #include <vector>
 
 #include "cli/commands.hpp"
+#include "io/csv.hpp"
+#include "io/input_error.hpp"
 #include "model/load_model.hpp"
-#include "model/model_error.hpp"
 #include "muscles/mtu.hpp"
 
 namespace allmin::cli {
@@ -36,38 +37,6 @@ constexpr std::string_view kExpected = "l_CE, l_MTU, dl_MTU, a";
 struct Row {
   std::array<double, kColumns> x{};
 };
-
-struct Field {
-  std::string_view text;
-  int column = 0;  // 1-based character column of the field's first character
-};
-
-std::string_view trim(std::string_view s) {
-  const auto first = s.find_first_not_of(" \t");
-  if (first == std::string_view::npos) return {};
-  const auto last = s.find_last_not_of(" \t");
-  return s.substr(first, last - first + 1);
-}
-
-// Splits a CSV line at commas (no quoting of commas; a field wrapped in double quotes is
-// unquoted), trimming blanks around each field.
-std::vector<Field> split(std::string_view line) {
-  std::vector<Field> fields;
-  size_t start = 0;
-  while (true) {
-    const size_t comma = line.find(',', start);
-    const std::string_view raw = line.substr(
-        start, comma == std::string_view::npos ? std::string_view::npos : comma - start);
-    std::string_view text = trim(raw);
-    const size_t lead = text.empty() ? 0 : static_cast<size_t>(text.data() - raw.data());
-    if (text.size() >= 2 && text.front() == '"' && text.back() == '"')
-      text = trim(text.substr(1, text.size() - 2));
-    fields.push_back({text, static_cast<int>(start + lead) + 1});
-    if (comma == std::string_view::npos) break;
-    start = comma + 1;
-  }
-  return fields;
-}
 
 std::string in_quotes(std::string_view s) {
   std::string text;  // appends, not operator+: GCC 12 warns falsely (-Wrestrict) on chains
@@ -85,29 +54,25 @@ std::string join(const std::vector<std::string>& items) {
 }
 
 // Column order of the header: index[c] is the field position of column c.
-std::array<int, kColumns> parse_header(const std::string& file, std::string_view line) {
-  if (line.size() >= 3 && line.substr(0, 3) == "\xEF\xBB\xBF") line.remove_prefix(3);  // BOM
-  if (trim(line).empty()) {
-    throw ModelError(file, {1, 0}, "header",
-                     "empty; the first line must name the columns " + std::string(kExpected));
-  }
+std::array<int, kColumns> parse_header(const std::string& file, CsvReader& csv) {
+  const std::vector<std::string>& header =
+      csv.read_header("naming the columns " + std::string(kExpected));
   std::array<int, kColumns> index;
   index.fill(-1);
   std::vector<std::string> extra, missing, duplicate;
-  const std::vector<Field> fields = split(line);
-  for (int f = 0; f < static_cast<int>(fields.size()); ++f) {
-    const Field& field = fields[f];
-    if (field.text.empty()) {
-      throw ModelError(file, {1, field.column}, "header",
-                       "field " + std::to_string(f + 1) + " has no column name (expected " +
-                           std::string(kExpected) + ")");
+  for (int f = 0; f < static_cast<int>(header.size()); ++f) {
+    const std::string& name = header[f];
+    if (name.empty()) {
+      csv.fail(f, "header",
+               "field " + std::to_string(f + 1) + " has no column name (expected " +
+                   std::string(kExpected) + ")");
     }
     int c = 0;
-    while (c < kColumns && kColumnNames[c] != field.text) ++c;
+    while (c < kColumns && kColumnNames[c] != name) ++c;
     if (c == kColumns) {
-      extra.push_back(in_quotes(field.text));
+      extra.push_back(in_quotes(name));
     } else if (index[c] >= 0) {
-      duplicate.push_back(in_quotes(field.text));
+      duplicate.push_back(in_quotes(name));
     } else {
       index[c] = f;
     }
@@ -129,70 +94,31 @@ std::array<int, kColumns> parse_header(const std::string& file, std::string_view
     message += " (did you mean " + missing[0] + " for " + extra[0] + "?)";
   }
   message += " (the header must name exactly " + std::string(kExpected) + ", in any order)";
-  throw ModelError(file, {1, 0}, "header", message);
+  throw InputError(file, {csv.line(), 0}, "header", message);
 }
 
-double parse_number(const std::string& file, int line, const Field& field, int column) {
-  const std::string name(kColumnNames[column]);
-  const std::string where = "column '" + name + "'";
-  std::string_view text = field.text;
-  if (text.empty()) throw ModelError(file, {line, field.column}, where, "empty value");
-  if (text.size() > 1 && text.front() == '+' && text[1] != '-') text.remove_prefix(1);
-  double value = 0;
-  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (ec == std::errc::result_out_of_range) {
-    throw ModelError(file, {line, field.column}, where,
-                     "value " + in_quotes(field.text) + " is out of the range of a double");
-  }
-  if (ec != std::errc() || end != text.data() + text.size()) {
-    throw ModelError(file, {line, field.column}, where,
-                     "value " + in_quotes(field.text) + " is not a number");
-  }
-  if (!std::isfinite(value)) {
-    throw ModelError(file, {line, field.column}, where,
-                     "value " + in_quotes(field.text) + " is not a finite number");
-  }
-  if (column == kA && !(value >= 0 && value <= 1)) {
-    throw ModelError(file, {line, field.column}, where,
-                     "activity " + in_quotes(field.text) + " is outside [0, 1]");
-  }
-  if ((column == kLce || column == kLmtu) && value < 0) {
-    throw ModelError(file, {line, field.column}, where,
-                     "length " + in_quotes(field.text) + " is negative");
-  }
+// Field `field` of the current row as column `column`'s value, checked against its range.
+double parse_number(const CsvReader& csv, size_t field, int column) {
+  const std::string where = "column '" + std::string(kColumnNames[column]) + "'";
+  const double value = csv.number(field, where);
+  const std::string text = in_quotes(csv.fields()[field].text);
+  if (column == kA && !(value >= 0 && value <= 1))
+    csv.fail(field, where, "activity " + text + " is outside [0, 1]");
+  if ((column == kLce || column == kLmtu) && value < 0)
+    csv.fail(field, where, "length " + text + " is negative");
   return value;
 }
 
 std::vector<Row> read_states(const std::string& file, std::istream& in) {
-  std::string line;
-  if (!std::getline(in, line)) {
-    throw ModelError(file, {}, "",
-                     in.bad() ? "cannot read the file"
-                              : "empty file; expected a header line naming the columns " +
-                                    std::string(kExpected));
-  }
-  if (!line.empty() && line.back() == '\r') line.pop_back();
-  const std::array<int, kColumns> index = parse_header(file, line);
-  const size_t nfield = kColumns;
-
+  CsvReader csv(in, file);
+  const std::array<int, kColumns> index = parse_header(file, csv);
   std::vector<Row> rows;
-  int number = 1;
-  while (std::getline(in, line)) {
-    ++number;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (trim(line).empty()) continue;  // blank lines (e.g. at the end) carry no row
-    const std::vector<Field> fields = split(line);
-    if (fields.size() != nfield) {
-      throw ModelError(file, {number, 0}, "",
-                       "the row has " + std::to_string(fields.size()) + " field" +
-                           (fields.size() == 1 ? "" : "s") + ", the header has " +
-                           std::to_string(nfield) + " (" + std::string(kExpected) + ")");
-    }
+  while (csv.next_row()) {
+    csv.require_header_length(" (" + std::string(kExpected) + ")");
     Row row;
-    for (int c = 0; c < kColumns; ++c) row.x[c] = parse_number(file, number, fields[index[c]], c);
+    for (int c = 0; c < kColumns; ++c) row.x[c] = parse_number(csv, index[c], c);
     rows.push_back(row);
   }
-  if (in.bad()) throw ModelError(file, {number, 0}, "", "read error");
   return rows;
 }
 
@@ -249,7 +175,7 @@ void write_atomically(const std::string& file, const std::string& text) {
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out) {
-      throw ModelError(file, {}, "",
+      throw InputError(file, {}, "",
                        "cannot create the output file" + (errno ? ": " + error_text(errno) : ""));
     }
     out.write(text.data(), static_cast<std::streamsize>(text.size()));
@@ -258,7 +184,7 @@ void write_atomically(const std::string& file, const std::string& text) {
       const int error = errno;
       std::error_code ignored;
       fs::remove(tmp, ignored);
-      throw ModelError(file, {}, "",
+      throw InputError(file, {}, "",
                        "cannot write the output file" + (error ? ": " + error_text(error) : ""));
     }
   }
@@ -267,7 +193,7 @@ void write_atomically(const std::string& file, const std::string& text) {
   if (ec) {
     std::error_code ignored;
     fs::remove(tmp, ignored);
-    throw ModelError(file, {}, "", "cannot write the output file: " + ec.message());
+    throw InputError(file, {}, "", "cannot write the output file: " + ec.message());
   }
 }
 
@@ -278,7 +204,7 @@ int run_mtu(const MtuOptions& options) {
   const Model model = load_model(model_file);
   const int m = model.muscle_id(options.muscle);
   if (m < 0) {
-    throw ModelError(model.source_file, {}, "--muscle",
+    throw InputError(model.source_file, {}, "--muscle",
                      "no MTU named " + in_quotes(options.muscle) + " in model '" + model.name +
                          "'" + name_hint(options.muscle, model.muscle_names));
   }
@@ -288,7 +214,7 @@ int run_mtu(const MtuOptions& options) {
     std::error_code ec;
     if (options.out.empty()) throw std::runtime_error("--out: empty file name");
     if (fs::is_directory(options.out, ec)) {
-      throw ModelError(options.out, {}, "", "is a directory, not an output file");
+      throw InputError(options.out, {}, "", "is a directory, not an output file");
     }
   }
 
@@ -298,13 +224,13 @@ int run_mtu(const MtuOptions& options) {
   } else {
     std::error_code ec;
     if (fs::is_directory(options.in, ec)) {
-      throw ModelError(options.in, {}, "", "is a directory, not a CSV file");
+      throw InputError(options.in, {}, "", "is a directory, not a CSV file");
     }
     errno = 0;
     std::ifstream in(options.in, std::ios::binary);
     if (!in) {
       const int error = errno;
-      throw ModelError(options.in, {}, "",
+      throw InputError(options.in, {}, "",
                        "cannot open the input file" + (error ? ": " + error_text(error) : ""));
     }
     rows = read_states(options.in, in);

@@ -17,6 +17,7 @@
 #include <Eigen/Geometry>
 
 #include "cli/commands.hpp"
+#include "io/csv.hpp"
 #include "model/data.hpp"
 #include "model/edit_distance.hpp"
 #include "model/load_model.hpp"
@@ -72,23 +73,12 @@ using nlohmann::ordered_json;
 
 constexpr double kDeg = 180.0 / std::numbers::pi;
 
-std::string_view trim(std::string_view s) {
-  const auto first = s.find_first_not_of(" \t");
-  if (first == std::string_view::npos) return {};
-  const auto last = s.find_last_not_of(" \t");
-  return s.substr(first, last - first + 1);
-}
-
+// The comma-separated items of an option, trimmed (the CSV rules of io/csv.hpp).
 std::vector<std::string_view> split_commas(std::string_view s) {
+  std::vector<CsvField> fields;
+  split_csv_line(s, fields);
   std::vector<std::string_view> items;
-  size_t start = 0;
-  while (true) {
-    const size_t comma = s.find(',', start);
-    items.push_back(trim(
-        s.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start)));
-    if (comma == std::string_view::npos) break;
-    start = comma + 1;
-  }
+  for (const CsvField& f : fields) items.push_back(f.text);
   return items;
 }
 

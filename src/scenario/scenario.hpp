@@ -76,7 +76,8 @@ struct LoadedScenario {
   Scenario scenario;
 };
 
-// Reads the scenario and its model. Throws ModelError.
+// Reads the scenario and its model, section by section (scenario/sections.hpp). Throws
+// ModelError (an InputError, io/input_error.hpp, for a stimulation CSV file).
 LoadedScenario load_scenario(const std::string& file);
 
 }  // namespace allmin

@@ -1,6 +1,6 @@
 // A results folder written by `allmin simulate` (scenario/run.hpp), read back for the viewer:
 // results.csv as a column table and scene.json (model file, root placement, contact geometry).
-// Every problem is one ModelError naming the file, line and column or field.
+// Every problem is one InputError (io/input_error.hpp) naming the file, line and column or field.
 #pragma once
 
 #include <string>
@@ -23,8 +23,9 @@ struct ResultsTable {
   int column(std::string_view name) const;  // -1 when absent
 };
 
-// Reads results.csv: a header of column names, then rows of numbers, all of the header's
-// length. A ragged, empty or non-numeric row (e.g. a file cut off mid-write) is an error.
+// Reads results.csv (io/csv.hpp): a header of column names, then rows of numbers, all of the
+// header's length. A ragged, empty or non-numeric row (e.g. a file cut off mid-write) is an
+// error.
 ResultsTable read_results_csv(const std::string& file);
 
 struct Scene {

@@ -165,8 +165,8 @@ def test_pulse_ramp_and_csv_stimulation(cli, tmp_path):
 @pytest.mark.parametrize("csv_text, line, message", [
     ("time,FF_x\n0,0\n", 1, "no muscle named 'FF_x'"),
     ("t,FF_r\n0,0\n", 1, "the first column must be 'time'"),
-    ("time,FF_r\n0,0\n0.1,abc\n", 3, "not a number: 'abc'"),
-    ("time,FF_r\n0,0\n0.1\n", 3, "expected 2 fields, found 1"),
+    ("time,FF_r\n0,0\n0.1,abc\n", 3, "FF_r: 'abc' is not a number"),
+    ("time,FF_r\n0,0\n0.1\n", 3, "the row has 1 field, the header has 2"),
     ("time,FF_r\n0,0\n0,0.5\n", 3, "times must increase"),
     ("time,FF_r\n0,1.5\n", 2, "must be in [0, 1]"),
     ("time,FF_r\n", 1, "no data rows"),

@@ -1,0 +1,155 @@
+// The scenario's `contacts:` and `loads:` sections (sections.hpp).
+#include <map>
+
+#include "scenario/section_helpers.hpp"
+#include "scenario/sections.hpp"
+
+namespace allmin {
+namespace {
+
+using yaml::MapReader;
+using namespace scenario_yaml;
+using Names = std::map<std::string, int>;
+
+void read_planes(const yaml::Reader& reader, const YAML::Node& list, const std::string& field,
+                 const Model& model, ContactModel& contacts, Names& planes) {
+  reader.require_sequence(list, field);
+  for (size_t i = 0; i < list.size(); ++i) {
+    const std::string f = field + "[" + std::to_string(i) + "]";
+    MapReader e(reader, list[i], f, {"name", "point", "normal", "frame"});
+    ContactPlane plane;
+    const YAML::Node name = e.required("name");
+    plane.name = reader.name(name, e.field("name"));
+    plane.point = reader.vec3(e.required("point"), e.field("point"));
+    const YAML::Node normal = e.required("normal");
+    plane.normal = reader.vec3(normal, e.field("normal"));
+    if (!(plane.normal.norm() > 0)) reader.fail(normal, e.field("normal"), "must be nonzero");
+    if (const YAML::Node frame = present(e, "frame")) {
+      if (reader.choice(frame, e.field("frame"), {"world", "vehicle"}) == "vehicle") {
+        if (model.root_mode != RootMode::prescribed) {
+          reader.fail(frame, e.field("frame"),
+                      "'vehicle' needs a prescribed root (root: {mode: prescribed})");
+        }
+        plane.frame = PlaneFrame::vehicle;
+      }
+    }
+    if (!planes.emplace(plane.name, static_cast<int>(i)).second)
+      reader.fail(name, e.field("name"), "duplicate plane name '" + plane.name + "'");
+    contacts.planes.push_back(plane);
+  }
+}
+
+void read_spheres(const yaml::Reader& reader, const YAML::Node& list, const std::string& field,
+                  const Model& model, ContactModel& contacts, Names& spheres) {
+  reader.require_sequence(list, field);
+  for (size_t i = 0; i < list.size(); ++i) {
+    const std::string f = field + "[" + std::to_string(i) + "]";
+    MapReader e(reader, list[i], f, {"name", "body", "center", "radius", "radii", "rpy"});
+    ContactSphere sphere;
+    const YAML::Node name = e.required("name");
+    sphere.name = reader.name(name, e.field("name"));
+    sphere.body = body_ref(reader, e.required("body"), e.field("body"), model);
+    sphere.center = reader.vec3(e.required("center"), e.field("center"));
+    if (e.has("radii")) {  // an ellipsoid
+      if (e.has("radius")) reader.fail(e.loc(), f, "give either radius (a sphere) or radii");
+      const YAML::Node radii = e.required("radii");
+      sphere.radii = reader.vec3(radii, e.field("radii"));
+      if (!(sphere.radii.minCoeff() > 0))
+        reader.fail(radii, e.field("radii"), "must all be positive");
+      if (const YAML::Node rpy = present(e, "rpy")) {
+        sphere.rotation = rotation_from_rpy(reader.vec3(rpy, e.field("rpy")) * kDegree);
+      }
+    } else {
+      if (e.has("rpy")) reader.fail(e.loc(), e.field("rpy"), "only for an ellipsoid (radii)");
+      sphere.radius = reader.positive(e.required("radius"), e.field("radius"));
+    }
+    if (!spheres.emplace(sphere.name, static_cast<int>(i)).second)
+      reader.fail(name, e.field("name"), "duplicate sphere name '" + sphere.name + "'");
+    contacts.spheres.push_back(sphere);
+  }
+}
+
+void read_pairs(const yaml::Reader& reader, const YAML::Node& list, const std::string& field,
+                ContactModel& contacts, Names& planes, Names& spheres) {
+  reader.require_sequence(list, field);
+  for (size_t i = 0; i < list.size(); ++i) {
+    const std::string f = field + "[" + std::to_string(i) + "]";
+    MapReader e(reader, list[i], f,
+                {"sphere", "plane", "stiffness", "exponent", "dissipation", "mu_static",
+                 "mu_kinetic", "tangential_stiffness", "tangential_damping"});
+    ContactPair pair;
+    const YAML::Node sphere = e.required("sphere"), plane = e.required("plane");
+    const std::string sphere_name = reader.string(sphere, e.field("sphere"));
+    const std::string plane_name = reader.string(plane, e.field("plane"));
+    if (!spheres.count(sphere_name))
+      reader.fail(sphere, e.field("sphere"), "no sphere named '" + sphere_name + "'");
+    if (!planes.count(plane_name))
+      reader.fail(plane, e.field("plane"), "no plane named '" + plane_name + "'");
+    pair.sphere = spheres[sphere_name];
+    pair.plane = planes[plane_name];
+    ContactLaw& law = pair.law;
+    const std::pair<const char*, double*> positive[] = {
+        {"stiffness", &law.stiffness},
+        {"exponent", &law.exponent},
+        {"tangential_stiffness", &law.tangential_stiffness},
+        {"tangential_damping", &law.tangential_damping}};
+    for (const auto& [key, target] : positive)
+      if (const YAML::Node v = present(e, key)) *target = reader.positive(v, e.field(key));
+    const std::pair<const char*, double*> non_negative[] = {{"dissipation", &law.dissipation},
+                                                            {"mu_static", &law.mu_static},
+                                                            {"mu_kinetic", &law.mu_kinetic}};
+    for (const auto& [key, target] : non_negative)
+      if (const YAML::Node v = present(e, key)) *target = reader.non_negative(v, e.field(key));
+    if (law.mu_kinetic > law.mu_static) {
+      reader.fail(e.loc(), f + ".mu_kinetic", "must not exceed mu_static");
+    }
+    contacts.pairs.push_back(pair);
+  }
+}
+
+}  // namespace
+
+ContactModel read_contacts(const yaml::Reader& reader, const YAML::Node& node, const Model& model) {
+  MapReader m(reader, node, "contacts", {"planes", "spheres", "pairs"});
+  ContactModel contacts;
+  Names planes, spheres;
+  if (const YAML::Node list = present(m, "planes"))
+    read_planes(reader, list, m.field("planes"), model, contacts, planes);
+  if (const YAML::Node list = present(m, "spheres"))
+    read_spheres(reader, list, m.field("spheres"), model, contacts, spheres);
+  if (const YAML::Node list = present(m, "pairs"))
+    read_pairs(reader, list, m.field("pairs"), contacts, planes, spheres);
+  validate_contacts(model, contacts);
+  return contacts;
+}
+
+std::vector<PrescribedLoad> read_loads(const yaml::Reader& reader, const YAML::Node& list,
+                                       const Model& model) {
+  reader.require_sequence(list, "loads");
+  std::vector<PrescribedLoad> loads;
+  Names names;
+  for (size_t i = 0; i < list.size(); ++i) {
+    const std::string f = indexed("loads", i);
+    MapReader e(reader, list[i], f, {"name", "body", "point", "frame", "force", "torque"});
+    PrescribedLoad load;
+    const YAML::Node name = e.required("name");
+    load.name = reader.name(name, e.field("name"));
+    if (!names.emplace(load.name, static_cast<int>(i)).second)
+      reader.fail(name, e.field("name"), "duplicate load name '" + load.name + "'");
+    load.body = body_ref(reader, e.required("body"), e.field("body"), model);
+    if (const YAML::Node v = present(e, "point")) load.point = reader.vec3(v, e.field("point"));
+    if (const YAML::Node v = present(e, "frame")) {
+      load.frame = reader.choice(v, e.field("frame"), {"world", "body"}) == "body" ? Frame::body
+                                                                                   : Frame::world;
+    }
+    if (!e.has("force") && !e.has("torque")) reader.fail(e.loc(), f, "needs a force or a torque");
+    if (const YAML::Node v = present(e, "force"))
+      load.force = vec3_profile(reader, v, e.field("force"));
+    if (const YAML::Node v = present(e, "torque"))
+      load.torque = vec3_profile(reader, v, e.field("torque"));
+    loads.push_back(std::move(load));
+  }
+  return loads;
+}
+
+}  // namespace allmin

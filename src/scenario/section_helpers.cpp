@@ -1,0 +1,83 @@
+#include "scenario/section_helpers.hpp"
+
+#include <sstream>
+
+namespace allmin::scenario_yaml {
+
+using yaml::MapReader;
+
+// An ostringstream: GCC 12 warns falsely on some string operator+ chains.
+std::string indexed(const std::string& field, size_t i) {
+  std::ostringstream out;
+  out << field << "[" << i << "]";
+  return out.str();
+}
+
+YAML::Node present(MapReader& map, std::string_view key) {
+  return map.has(key) ? map.optional(key) : YAML::Node(YAML::NodeType::Undefined);
+}
+
+namespace {
+
+// A list of n values read by `one` (reader.vec3, reader.number, ...), one per knot time.
+template <class T, class ReadOne>
+std::vector<T> list_of(const yaml::Reader& reader, const YAML::Node& node, const std::string& field,
+                       size_t n, ReadOne one) {
+  reader.require_sequence(node, field);
+  if (node.size() != n) {
+    reader.fail(node, field, "needs " + std::to_string(n) + " entries (one per time)");
+  }
+  std::vector<T> out;
+  for (size_t i = 0; i < n; ++i) out.push_back((reader.*one)(node[i], indexed(field, i)));
+  return out;
+}
+
+}  // namespace
+
+std::vector<Vec3> vec3_list(const yaml::Reader& reader, const YAML::Node& node,
+                            const std::string& field, size_t n) {
+  return list_of<Vec3>(reader, node, field, n, &yaml::Reader::vec3);
+}
+
+std::vector<double> number_list(const yaml::Reader& reader, const YAML::Node& node,
+                                const std::string& field, size_t n) {
+  return list_of<double>(reader, node, field, n, &yaml::Reader::number);
+}
+
+bool read_bool(const yaml::Reader& reader, const YAML::Node& node, const std::string& field) {
+  if (!node.IsScalar() || (node.Scalar() != "true" && node.Scalar() != "false")) {
+    reader.fail(node, field, "expected true or false");
+  }
+  return node.Scalar() == "true";
+}
+
+std::vector<double> knot_times(const yaml::Reader& reader, const YAML::Node& node,
+                               const std::string& field) {
+  reader.require_sequence(node, field);
+  if (node.size() == 0) reader.fail(node, field, "needs at least one time");
+  std::vector<double> t;
+  for (size_t i = 0; i < node.size(); ++i) {
+    t.push_back(reader.number(node[i], indexed(field, i)));
+    if (i > 0 && !(t[i] > t[i - 1])) reader.fail(node[i], indexed(field, i), "times must increase");
+  }
+  return t;
+}
+
+int body_ref(const yaml::Reader& reader, const YAML::Node& node, const std::string& field,
+             const Model& model) {
+  const std::string name = reader.string(node, field);
+  const int id = model.body_id(name);
+  if (id < 0) reader.fail(node, field, "no body named '" + name + "'");
+  return id;
+}
+
+PiecewiseLinear<Vec3> vec3_profile(const yaml::Reader& reader, const YAML::Node& node,
+                                   const std::string& field) {
+  if (!node.IsMap()) return PiecewiseLinear<Vec3>({0.0}, {reader.vec3(node, field)});
+  MapReader p(reader, node, field, {"times", "values"});
+  const std::vector<double> times = knot_times(reader, p.required("times"), p.field("times"));
+  return PiecewiseLinear<Vec3>(
+      times, vec3_list(reader, p.required("values"), p.field("values"), times.size()));
+}
+
+}  // namespace allmin::scenario_yaml

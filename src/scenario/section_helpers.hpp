@@ -1,0 +1,46 @@
+// Small readers shared by the scenario's section readers (sections.hpp): indexed field names,
+// optional keys, knot times and lists of per-knot values, booleans and body names. Errors are
+// ModelErrors naming file, line, column and field (yaml::Reader).
+#pragma once
+
+#include <numbers>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "math/piecewise_linear.hpp"
+#include "model/model.hpp"
+#include "model/yaml_reader.hpp"
+
+namespace allmin::scenario_yaml {
+
+constexpr double kDegree = std::numbers::pi / 180;
+
+// "field[i]".
+std::string indexed(const std::string& field, size_t i);
+
+// The value of an optional key, or an undefined node (false in a condition) when absent.
+YAML::Node present(yaml::MapReader& map, std::string_view key);
+
+// A list of n 3-vectors or numbers, one per knot time.
+std::vector<Vec3> vec3_list(const yaml::Reader& reader, const YAML::Node& node,
+                            const std::string& field, size_t n);
+std::vector<double> number_list(const yaml::Reader& reader, const YAML::Node& node,
+                                const std::string& field, size_t n);
+
+// true or false.
+bool read_bool(const yaml::Reader& reader, const YAML::Node& node, const std::string& field);
+
+// Strictly increasing knot times (at least one).
+std::vector<double> knot_times(const yaml::Reader& reader, const YAML::Node& node,
+                               const std::string& field);
+
+// A body's name -> id, or an error naming the field.
+int body_ref(const yaml::Reader& reader, const YAML::Node& node, const std::string& field,
+             const Model& model);
+
+// A constant 3-vector or {times, values} (piecewise linear).
+PiecewiseLinear<Vec3> vec3_profile(const yaml::Reader& reader, const YAML::Node& node,
+                                   const std::string& field);
+
+}  // namespace allmin::scenario_yaml
