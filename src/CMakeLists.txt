@@ -40,6 +40,9 @@ add_library(allmin_lib
   scenario/stimulation_section.cpp
   scenario/contacts_section.cpp
   scenario/run.cpp
+  scenario/results_schema.cpp
+  scenario/recorder.cpp
+  scenario/results_writer.cpp
   scenario/controllers_section.cpp
   io/csv.cpp
   viewer/results_folder.cpp

@@ -11,13 +11,14 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "io/input_error.hpp"
 #include "model/data.hpp"
 #include "model/load_model.hpp"
-#include "model/model_error.hpp"
 #include "model/parse_model.hpp"
 #include "multibody/kinematics.hpp"
 #include "multibody/root_motion.hpp"
 #include "muscles/muscle_path.hpp"
+#include "scenario/results_schema.hpp"
 #include "simulation/state.hpp"
 #include "viewer/results_folder.hpp"
 
@@ -101,7 +102,7 @@ void replace_once(std::string& text, const std::string& marker, const std::strin
 Model scene_model(const Scene& scene, const std::string& override_file) {
   const std::string file = override_file.empty() ? scene.model_file : override_file;
   if (!fs::exists(file)) {
-    throw ModelError(scene.file, {}, "model",
+    throw InputError(scene.file, {}, "model",
                      "the model file '" + file + "' no longer exists (pass it with --model)");
   }
   ModelSpec spec = parse_model_yaml(file);
@@ -114,107 +115,133 @@ Model scene_model(const Scene& scene, const std::string& override_file) {
 int required_column(const ResultsTable& table, const std::string& name, const Model& model) {
   const int c = table.column(name);
   if (c < 0) {
-    throw ModelError(table.file, {1, 1}, "header",
+    throw InputError(table.file, {1, 1}, "header",
                      "no column '" + name + "' for model '" + model.name + "' (" +
                          model.source_file + "): was the run made with another model?");
   }
   return c;
 }
 
-}  // namespace
-
-std::string default_viewer_assets_dir() {
-  if (const char* dir = std::getenv("ALLMIN_VIEWER_DIR"); dir && *dir) return dir;
-  return ALLMIN_VIEWER_BUILD_DIR;
+// The table's columns of a results_schema group (every one required).
+std::vector<int> group_columns(const ResultsTable& table, const ResultsSchema& schema,
+                               const char* group, const Model& model) {
+  std::vector<int> columns;
+  for (const std::string& name : schema.names(group))
+    columns.push_back(required_column(table, name, model));
+  return columns;
 }
 
-ViewerReport write_viewer(const ViewerOptions& options) {
-  if (options.max_frames < 2) throw std::runtime_error("--max-frames must be at least 2");
-  const ResultsFolder folder = read_results_folder(options.results);
-  const ResultsTable& table = folder.table;
-  const Scene& scene = folder.scene;
-  const Model model = scene_model(scene, options.model);
-  const int nb = model.nbody(), nm = model.nmuscle();
-  const int njc = model.njoint_coordinates();
+// The model's columns in the results: coordinates, activities, forces and a prescribed root's
+// pose (the groups that depend on the model alone).
+struct ViewerColumns {
+  std::vector<int> q, a, f, root;
+};
 
-  // Columns of the model's coordinates, the root pose, activities and forces.
-  std::vector<int> q_col(model.nq), a_col(nm), f_col(nm), root_col;
-  for (int i = 0; i < model.nq; ++i) q_col[i] = required_column(table, state_name(model, i), model);
-  for (int m = 0; m < nm; ++m) {
-    a_col[m] = required_column(table, "a/" + model.muscle_names[m], model);
-    f_col[m] = required_column(table, "f/" + model.muscle_names[m], model);
-  }
-  const bool prescribed = model.root_mode == RootMode::prescribed;
-  if (prescribed) {
-    for (const char* c : {".x", ".y", ".z", ".qw", ".qx", ".qy", ".qz"})
-      root_col.push_back(
-          required_column(table, "root/" + model.body_names[model.root_body] + c, model));
-  }
-  std::vector<int> sphere_body;
+ViewerColumns viewer_columns(const ResultsTable& table, const Model& model) {
+  const ResultsSchema schema = results_schema(model, ResultsContent{});
+  return {group_columns(table, schema, "q", model), group_columns(table, schema, "a", model),
+          group_columns(table, schema, "f", model), group_columns(table, schema, "root", model)};
+}
+
+// The scene's spheres' bodies in the model.
+std::vector<int> sphere_bodies(const Scene& scene, const Model& model) {
+  std::vector<int> bodies;
   for (size_t i = 0; i < scene.spheres.size(); ++i) {
     const int b = model.body_id(scene.sphere_bodies[i]);
     if (b < 0) {
-      throw ModelError(scene.file, {}, "spheres",
+      throw InputError(scene.file, {}, "spheres",
                        "sphere '" + scene.spheres[i].name + "' is on body '" +
                            scene.sphere_bodies[i] + "', which the model does not have");
     }
-    sphere_body.push_back(b);
+    bodies.push_back(b);
   }
+  return bodies;
+}
+
+// The motion per frame, as float32 (and uint8) arrays for the page.
+struct Frames {
+  long rows = 0, stride = 1, count = 0;
   std::vector<int> moving_points;  // deflection ellipses: their rim point moves on the body
+  std::vector<float> time, body_pose, moving, vehicle, activity, force, angles;
+  std::vector<uint8_t> moving_on;
+};
+
+// Frames: every row, or every stride-th and the last.
+Frames frame_rows(const ResultsTable& table, const Model& model, long max_frames,
+                  std::vector<long>& rows) {
+  Frames fr;
+  fr.rows = table.rows();
+  fr.stride = (fr.rows + max_frames - 2) / (max_frames - 1);
+  for (long r = 0; r < fr.rows; r += fr.stride) rows.push_back(r);
+  if (rows.back() != fr.rows - 1) rows.push_back(fr.rows - 1);
+  fr.count = static_cast<long>(rows.size());
   for (int p = 0; p < static_cast<int>(model.path_points.size()); ++p)
-    if (!model.path_points[p].is_fixed()) moving_points.push_back(p);
+    if (!model.path_points[p].is_fixed()) fr.moving_points.push_back(p);
+  const long nf = fr.count, nm = model.nmuscle(), nmove = fr.moving_points.size();
+  fr.time.resize(nf);
+  fr.body_pose.resize(nf * model.nbody() * 7);
+  fr.moving.resize(nf * nmove * 3);
+  fr.moving_on.resize(nf * nmove);
+  fr.vehicle.resize(model.root_mode == RootMode::prescribed ? nf * 7 : 0);
+  fr.activity.resize(nf * nm);
+  fr.force.resize(nf * nm);
+  fr.angles.resize(nf * model.njoint_coordinates());
+  return fr;
+}
 
-  // Frames: every row, or every stride-th and the last.
-  const long rows = table.rows();
-  const long stride = (rows + options.max_frames - 2) / (options.max_frames - 1);
-  std::vector<long> frame_rows;
-  for (long r = 0; r < rows; r += stride) frame_rows.push_back(r);
-  if (frame_rows.back() != rows - 1) frame_rows.push_back(rows - 1);
-  const long nf = static_cast<long>(frame_rows.size());
+void put_pose(float* out, const Transform& X) {
+  const Eigen::Quaterniond r(X.R);
+  const double v[7] = {X.p.x(), X.p.y(), X.p.z(), r.x(), r.y(), r.z(), r.w()};
+  for (int k = 0; k < 7; ++k) out[k] = static_cast<float>(v[k]);
+}
 
-  std::vector<float> time(nf), body_pose(nf * nb * 7), moving(nf * moving_points.size() * 3),
-      vehicle(prescribed ? nf * 7 : 0), activity(nf * nm), force(nf * nm), angles(nf * njc);
-  std::vector<uint8_t> moving_on(nf * moving_points.size());
+Frames sample_frames(const ResultsTable& table, const Model& model, const ViewerColumns& col,
+                     long max_frames) {
+  std::vector<long> rows;
+  Frames fr = frame_rows(table, model, max_frames, rows);
+  const int nb = model.nbody(), nm = model.nmuscle(), njc = model.njoint_coordinates();
+  const std::vector<int>& moving = fr.moving_points;
   Data data(model);
   Eigen::VectorXd q(model.nq);
-  const auto put_pose = [](float* out, const Transform& X) {
-    const Eigen::Quaterniond r(X.R);
-    const double v[7] = {X.p.x(), X.p.y(), X.p.z(), r.x(), r.y(), r.z(), r.w()};
-    for (int k = 0; k < 7; ++k) out[k] = static_cast<float>(v[k]);
-  };
-  for (long f = 0; f < nf; ++f) {
-    const long r = frame_rows[f];
-    time[f] = static_cast<float>(table.at(r, 0));
-    for (int i = 0; i < model.nq; ++i) q[i] = table.at(r, q_col[i]);
-    if (prescribed) {
-      data.root_pose.p = {table.at(r, root_col[0]), table.at(r, root_col[1]),
-                          table.at(r, root_col[2])};
-      data.root_pose.R = Eigen::Quaterniond(table.at(r, root_col[3]), table.at(r, root_col[4]),
-                                            table.at(r, root_col[5]), table.at(r, root_col[6]))
-                             .normalized()
-                             .toRotationMatrix();
-      put_pose(&vehicle[f * 7], vehicle_pose(model, data));
+  for (long f = 0; f < fr.count; ++f) {
+    const long r = rows[f];
+    fr.time[f] = static_cast<float>(table.at(r, 0));
+    for (int i = 0; i < model.nq; ++i) q[i] = table.at(r, col.q[i]);
+    if (!col.root.empty()) {
+      const auto at = [&](int k) { return table.at(r, col.root[k]); };
+      data.root_pose.p = {at(0), at(1), at(2)};
+      data.root_pose.R =
+          Eigen::Quaterniond(at(3), at(4), at(5), at(6)).normalized().toRotationMatrix();
+      put_pose(&fr.vehicle[f * 7], vehicle_pose(model, data));
     }
     kinematics_position(model, data, q);
-    for (int b = 0; b < nb; ++b) put_pose(&body_pose[(f * nb + b) * 7], data.body_pose[b]);
-    if (!moving_points.empty()) {
+    for (int b = 0; b < nb; ++b) put_pose(&fr.body_pose[(f * nb + b) * 7], data.body_pose[b]);
+    if (!moving.empty()) {
       muscle_paths(model, data);
       muscle_path_points(model, data);
-      for (size_t k = 0; k < moving_points.size(); ++k) {
-        const size_t at = f * moving_points.size() + k;
+      for (size_t k = 0; k < moving.size(); ++k) {
+        const size_t at = f * moving.size() + k;
         for (int c = 0; c < 3; ++c)
-          moving[at * 3 + c] = static_cast<float>(data.path_point_world[moving_points[k]][c]);
-        moving_on[at] = data.path_point_active[moving_points[k]] ? 1 : 0;
+          fr.moving[at * 3 + c] = static_cast<float>(data.path_point_world[moving[k]][c]);
+        fr.moving_on[at] = data.path_point_active[moving[k]] ? 1 : 0;
       }
     }
     for (int m = 0; m < nm; ++m) {
-      activity[f * nm + m] = static_cast<float>(table.at(r, a_col[m]));
-      force[f * nm + m] = static_cast<float>(table.at(r, f_col[m]));
+      fr.activity[f * nm + m] = static_cast<float>(table.at(r, col.a[m]));
+      fr.force[f * nm + m] = static_cast<float>(table.at(r, col.f[m]));
     }
     for (int j = 0; j < njc; ++j)
-      angles[f * njc + j] = static_cast<float>(q[model.nq - njc + j] * 180.0 / M_PI);
+      fr.angles[f * njc + j] = static_cast<float>(q[model.nq - njc + j] * 180.0 / M_PI);
   }
+  return fr;
+}
 
+// The page's data: the model's bodies, muscles and path points, the scene's contact geometry
+// and the frames.
+json page_data(const ViewerOptions& options, const Model& model, const Scene& scene,
+               const Frames& fr) {
+  const int njc = model.njoint_coordinates();
+  const std::vector<int> sphere_body = sphere_bodies(scene, model);
   json j;
   j["format"] = "allmin-view/1";
   j["title"] = fs::path(options.results).lexically_normal().filename().string();
@@ -222,11 +249,11 @@ ViewerReport write_viewer(const ViewerOptions& options) {
   j["model_file"] = model.source_file;
   j["root_mode"] = std::string(to_string(model.root_mode));
   j["root_body"] = model.root_body;
-  j["rows"] = rows;
-  j["frames"] = nf;
-  j["stride"] = stride;
+  j["rows"] = fr.rows;
+  j["frames"] = fr.count;
+  j["stride"] = fr.stride;
   j["bodies"] = json::array();
-  for (int b = 0; b < nb; ++b) {
+  for (int b = 0; b < model.nbody(); ++b) {
     const EllipticCylinder& g = model.body_geometry[b];
     j["bodies"].push_back(
         {{"name", model.body_names[b]},
@@ -236,7 +263,7 @@ ViewerReport write_viewer(const ViewerOptions& options) {
          {"shape", {{"rx", g.r_x}, {"ry", g.r_y}, {"hz", g.h_z}, {"rotation", mat(g.rotation)}}}});
   }
   j["muscles"] = json::array();
-  for (int m = 0; m < nm; ++m) {
+  for (int m = 0; m < model.nmuscle(); ++m) {
     j["muscles"].push_back({{"name", model.muscle_names[m]},
                             {"F_max", model.muscle_params[m].F_max},
                             {"first", model.muscle_pathadr[m]},
@@ -245,7 +272,7 @@ ViewerReport write_viewer(const ViewerOptions& options) {
   j["path_points"] = json::array();
   for (const PathPoint& p : model.path_points)
     j["path_points"].push_back({{"body", p.body}, {"point", vec(p.center)}});
-  j["moving_points"] = moving_points;
+  j["moving_points"] = fr.moving_points;
   j["dofs"] = std::vector<std::string>(model.dof_names.end() - njc, model.dof_names.end());
   j["planes"] = json::array();
   for (const ContactPlane& p : scene.planes) {
@@ -263,10 +290,27 @@ ViewerReport write_viewer(const ViewerOptions& options) {
                             {"radii", vec(s.radii)},
                             {"rotation", mat(s.rotation)}});
   }
-  j["arrays"] = {{"time", base64(time)},       {"body_pose", base64(body_pose)},
-                 {"moving", base64(moving)},   {"moving_on", base64(moving_on)},
-                 {"vehicle", base64(vehicle)}, {"activity", base64(activity)},
-                 {"force", base64(force)},     {"angles", base64(angles)}};
+  j["arrays"] = {{"time", base64(fr.time)},       {"body_pose", base64(fr.body_pose)},
+                 {"moving", base64(fr.moving)},   {"moving_on", base64(fr.moving_on)},
+                 {"vehicle", base64(fr.vehicle)}, {"activity", base64(fr.activity)},
+                 {"force", base64(fr.force)},     {"angles", base64(fr.angles)}};
+  return j;
+}
+
+}  // namespace
+
+std::string default_viewer_assets_dir() {
+  if (const char* dir = std::getenv("ALLMIN_VIEWER_DIR"); dir && *dir) return dir;
+  return ALLMIN_VIEWER_BUILD_DIR;
+}
+
+ViewerReport write_viewer(const ViewerOptions& options) {
+  if (options.max_frames < 2) throw std::runtime_error("--max-frames must be at least 2");
+  const ResultsFolder folder = read_results_folder(options.results);
+  const Model model = scene_model(folder.scene, options.model);
+  const ViewerColumns columns = viewer_columns(folder.table, model);
+  const Frames frames = sample_frames(folder.table, model, columns, options.max_frames);
+  const json j = page_data(options, model, folder.scene, frames);
 
   const std::string assets =
       options.assets_dir.empty() ? default_viewer_assets_dir() : options.assets_dir;
@@ -289,9 +333,9 @@ ViewerReport write_viewer(const ViewerOptions& options) {
   out << page;
   out.close();
   if (!out) throw std::runtime_error(report.file + ": writing the viewer page failed");
-  report.rows = rows;
-  report.frames = nf;
-  report.stride = stride;
+  report.rows = frames.rows;
+  report.frames = frames.count;
+  report.stride = frames.stride;
   report.bytes = page.size();
   return report;
 }

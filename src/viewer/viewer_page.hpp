@@ -23,7 +23,8 @@ struct ViewerReport {
   size_t bytes = 0;
 };
 
-// Throws ModelError for a bad results folder or model, std::runtime_error otherwise.
+// Throws InputError for a bad results folder, ModelError for a bad model, std::runtime_error
+// otherwise.
 ViewerReport write_viewer(const ViewerOptions& options);
 
 // The folder of the viewer's assets: $ALLMIN_VIEWER_DIR, else the build's.

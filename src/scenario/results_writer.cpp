@@ -1,0 +1,214 @@
+#include "scenario/results_writer.hpp"
+
+#include <charconv>
+#include <nlohmann/json.hpp>
+#include <span>
+#include <stdexcept>
+
+namespace allmin {
+namespace {
+
+namespace fs = std::filesystem;
+
+// One row of `precision` significant digits (as printf's %.*g) between `separator`s:
+// std::to_chars formats several times faster than an ostream, which was a sixth of a braking
+// run's instructions in results.csv and, before it used this too, 6 % in states.sto.
+template <class Values>
+void write_row(std::ofstream& out, const Values& values, int precision, std::string& line,
+               char separator = ',') {
+  line.clear();
+  char buffer[32];
+  for (size_t i = 0; i < values.size(); ++i) {
+    if (i) line += separator;
+    const auto end = std::to_chars(buffer, buffer + sizeof buffer, values[i],
+                                   std::chars_format::general, precision)
+                         .ptr;
+    line.append(buffer, end);
+  }
+  line += '\n';
+  out << line;
+}
+
+void write_header(std::ofstream& out, const std::vector<std::string>& names) {
+  for (size_t i = 0; i < names.size(); ++i) out << (i ? "," : "") << names[i];
+  out << "\n";
+}
+
+// OpenSim 4 storage of the states (version=1, inDegrees=no), named as OpenSim 4 state
+// variables: /jointset/<joint>/<dof>/value and /speed for every joint DoF (a free root's
+// coordinates are left out), /forceset/<muscle>/activation and /fiber_length.
+void write_opensim_states(const Model& model, const fs::path& file, const std::vector<double>& rows,
+                          long nrows) {
+  std::ofstream sto(file);
+  if (!sto) throw std::runtime_error(file.string() + ": cannot write");
+  const long ncols = 1 + 2 * (model.nv - model.root_nv()) + 2 * model.nmuscle();
+  sto << "states\nversion=1\nnRows=" << nrows << "\nnColumns=" << ncols
+      << "\ninDegrees=no\nendheader\ntime";
+  for (int d = model.root_nv(); d < model.nv; ++d) {
+    const std::string base =
+        "/jointset/" + model.joint_names[model.dof_joint[d]] + "/" + model.dof_names[d];
+    sto << "\t" << base << "/value\t" << base << "/speed";
+  }
+  for (const auto& name : model.muscle_names) {
+    sto << "\t/forceset/" << name << "/activation\t/forceset/" << name << "/fiber_length";
+  }
+  sto << "\n";
+  std::string line;
+  for (size_t start = 0; start + ncols <= rows.size(); start += ncols) {
+    write_row(sto, std::span<const double>(rows.data() + start, ncols), 12, line, '\t');
+  }
+}
+
+// The results columns of the OpenSim states, in their order: time, each joint DoF's value and
+// speed, each muscle's activation and fibre length.
+std::vector<int> opensim_state_columns(const Model& model, const ResultsSchema& schema) {
+  const int q = schema.group("q")->first, qd = schema.group("qd")->first;
+  std::vector<int> columns{0};
+  for (int dof = model.root_nv(); dof < model.nv; ++dof) {
+    columns.push_back(q + model.nq - model.nv + dof);
+    columns.push_back(qd + dof);
+  }
+  if (model.nmuscle() > 0) {
+    const int a = schema.group("a")->first, lce = schema.group("lce")->first;
+    for (int m = 0; m < model.nmuscle(); ++m) {
+      columns.push_back(a + m);
+      columns.push_back(lce + m);
+    }
+  }
+  return columns;
+}
+
+// What a viewer needs besides the rows and the model file: the root placement (a scenario may
+// override the model's) and the contact geometry, which lives in the scenario.
+void write_scene(const Model& model, const Scenario& scenario, const fs::path& file) {
+  const auto vec = [](const Vec3& v) { return std::vector<double>{v.x(), v.y(), v.z()}; };
+  const auto mat = [](const Mat3& m) {
+    std::vector<double> rows;
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) rows.push_back(m(r, c));
+    return rows;
+  };
+  nlohmann::json j;
+  j["format"] = "allmin-scene/1";
+  j["model"] = fs::absolute(scenario.model_file).lexically_normal().string();
+  j["model_name"] = model.name;
+  j["root"] = {{"mode", std::string(to_string(model.root_mode))},
+               {"body", model.body_names[model.root_body]},
+               {"position", vec(model.root_position)},
+               {"rotation", mat(model.root_rotation)}};
+  j["planes"] = nlohmann::json::array();
+  for (const ContactPlane& p : scenario.contacts.planes) {
+    j["planes"].push_back({{"name", p.name},
+                           {"point", vec(p.point)},
+                           {"normal", vec(p.normal)},
+                           {"frame", p.frame == PlaneFrame::vehicle ? "vehicle" : "world"}});
+  }
+  j["spheres"] = nlohmann::json::array();
+  for (const ContactSphere& s : scenario.contacts.spheres) {
+    const Vec3 radii = s.ellipsoid() ? s.radii : Vec3::Constant(s.radius);
+    j["spheres"].push_back({{"name", s.name},
+                            {"body", model.body_names[s.body]},
+                            {"center", vec(s.center)},
+                            {"radii", vec(radii)},
+                            {"rotation", mat(s.rotation)}});
+  }
+  j["pairs"] = nlohmann::json::array();
+  for (int i = 0; i < static_cast<int>(scenario.contacts.pairs.size()); ++i)
+    j["pairs"].push_back(contact_pair_name(scenario.contacts, i));
+  std::ofstream out(file);
+  if (!out) throw std::runtime_error(file.string() + ": cannot write");
+  out << j.dump(2) << "\n";
+}
+
+}  // namespace
+
+std::string summary_json(const Scenario& scenario, const RunSummary& summary) {
+  const bool contacts = !scenario.contacts.pairs.empty();
+  nlohmann::json j;
+  j["scenario"] = scenario.file;
+  j["model"] = scenario.model_file;
+  j["integrator"] = std::string(to_string(scenario.integrator.kind));
+  j["complete"] = summary.complete;
+  if (!summary.complete) j["error"] = summary.error;
+  j["simulated_time"] = summary.simulated_time;
+  j["wall_time"] = summary.wall_time;
+  j["real_time_factor"] = summary.real_time_factor;
+  j["steps"] = summary.steps;
+  j["rhs_evaluations"] = summary.rhs_evaluations;
+  if (contacts) j["friction_switches"] = summary.friction_switches;
+  j["rows"] = summary.rows;
+  j["peak_muscle_force"] = {{"muscle", summary.peak_muscle}, {"force", summary.peak_muscle_force}};
+  if (contacts) {
+    j["peak_contact_force"] = {{"pair", summary.peak_contact},
+                               {"normal_force", summary.peak_contact_force}};
+  }
+  for (const PointExcursion& e : summary.excursions) {
+    const auto vec = [](const Vec3& v) { return std::vector<double>{v.x(), v.y(), v.z()}; };
+    j["points"][e.name] = {{"frame", summary.point_frame},
+                           {"min_displacement", vec(e.min_displacement)},
+                           {"max_displacement", vec(e.max_displacement)},
+                           {"max_distance", e.max_distance}};
+  }
+  return j.dump(2) + "\n";
+}
+
+ResultsWriter::ResultsWriter(const std::string& out_dir, bool paths)
+    : dir_(out_dir), files_(!out_dir.empty()), paths_(paths) {
+  if (!files_) return;
+  std::error_code ec;
+  fs::create_directories(dir_, ec);
+  if (ec) throw std::runtime_error(out_dir + ": cannot create the results folder: " + ec.message());
+  csv_.open(dir_ / "results.csv");
+  if (!csv_) throw std::runtime_error(out_dir + "/results.csv: cannot write");
+  if (paths_) {
+    paths_csv_.open(dir_ / "paths.csv");
+    if (!paths_csv_) throw std::runtime_error(out_dir + "/paths.csv: cannot write");
+  }
+}
+
+void ResultsWriter::begin(const Model& model, const ResultsSchema& schema, RunTable* table,
+                          long rows) {
+  table_ = table;
+  if (files_) {
+    write_header(csv_, schema.columns);
+    if (paths_) write_header(paths_csv_, schema.path_columns);
+    sto_columns_ = opensim_state_columns(model, schema);
+    sto_rows_.reserve(static_cast<size_t>(rows) * sto_columns_.size());
+  }
+  if (table_) {
+    table_->columns = schema.columns;
+    table_->path_columns = schema.path_columns;
+    table_->values.clear();
+    table_->path_values.clear();
+    table_->values.reserve(static_cast<size_t>(rows) * schema.columns.size());
+    table_->path_values.reserve(static_cast<size_t>(rows) * schema.path_columns.size());
+  }
+}
+
+void ResultsWriter::write(const Recorder& recorder) {
+  const std::vector<double>& row = recorder.row();
+  if (files_) {
+    write_row(csv_, row, 12, line_);
+    if (paths_) write_row(paths_csv_, recorder.path_row(), 9, line_);
+    for (const int c : sto_columns_) sto_rows_.push_back(row[c]);
+  }
+  if (table_) {
+    table_->values.insert(table_->values.end(), row.begin(), row.end());
+    if (paths_) {
+      const std::vector<double>& path = recorder.path_row();
+      table_->path_values.insert(table_->path_values.end(), path.begin(), path.end());
+    }
+  }
+}
+
+void ResultsWriter::finish(const Model& model, const Scenario& scenario,
+                           const RunSummary& summary) {
+  if (!files_) return;
+  csv_.close();
+  if (paths_) paths_csv_.close();
+  write_opensim_states(model, dir_ / "states.sto", sto_rows_, summary.rows);
+  std::ofstream(dir_ / "summary.json") << summary_json(scenario, summary);
+  write_scene(model, scenario, dir_ / "scene.json");
+}
+
+}  // namespace allmin
