@@ -518,6 +518,8 @@ py::dict simulate_scenario(const std::string& file, std::optional<std::string> o
   return result;
 }
 
+void bind_results(py::module_& m);  // bind_results.cpp
+
 PYBIND11_MODULE(_allmin, m) {
   m.doc() = "allmin: the allmin musculoskeletal model (C++ core)";
   m.attr("__version__") = "0.1.0";
@@ -1185,4 +1187,5 @@ PYBIND11_MODULE(_allmin, m) {
         d["events"] = st.events;
         return d;
       });
+  bind_results(m);
 }

@@ -4,6 +4,7 @@ add_subdirectory(muscles)
 add_subdirectory(simulation)
 add_subdirectory(controllers)
 add_subdirectory(export)
+add_subdirectory(scenario)
 
 if(ALLMIN_PYTHON)
   # The pytest suite (Debian's python3-pytest, for the interpreter the module is built for).

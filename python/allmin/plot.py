@@ -41,6 +41,8 @@ import sys
 import numpy as np
 
 from allmin import ModelError
+# The results columns' groups and prefixes, named once in C++ (scenario/results_schema.hpp).
+from allmin._allmin import column_group, column_prefix
 
 # Body regions, by the bundled model's joint names, in figure order: (file stem, title, joints).
 REGIONS = [
@@ -120,8 +122,9 @@ class Results:
     def time(self):
         return self["time"]
 
-    def prefixed(self, prefix):
-        return [c for c in self.columns if c.startswith(prefix)]
+    def group(self, group):
+        """The columns of a results column group ("a", "contact", ...), in file order."""
+        return [c for c in self.columns if column_group(c) == group]
 
     def name(self):
         scenario = self.summary.get("scenario")
@@ -191,7 +194,8 @@ def results_model(results, model_path=None):
     model = load_model(model_path)
     dofs, muscles = set(model.dof_names), set(model.muscle_names)
     for column in results.columns:
-        kind, _, name = column.partition("/")
+        kind = column_group(column)
+        name = column[len(column_prefix(kind)):] if kind else ""
         # (qd/ is left out: a scenario may free the root, which adds the root's DoFs.)
         known = {"q": dofs, "a": muscles, "gamma": muscles, "lce": muscles, "f": muscles,
                  "u": muscles}.get(kind)
@@ -207,9 +211,7 @@ def results_model(results, model_path=None):
 
 def available(results):
     """The --what entries the folder has data for."""
-    prefixes = (("q", "q/"), ("a", "a/"), ("f", "f/"), ("contact", "contact/"),
-                ("energy", "energy/"), ("point", "point/"))
-    return [what for what, prefix in prefixes if results.prefixed(prefix)]
+    return [what for what in WHAT if results.group(what)]
 
 
 def parse_what(text, results):
@@ -227,7 +229,7 @@ def parse_what(text, results):
                             % (e, " (did you mean '%s'?)" % close[0] if close else "",
                                ", ".join(WHAT)))
         if e not in have:
-            prefix = {"point": "point/", "energy": "energy/"}.get(e, e + "/")
+            prefix = column_prefix(e)
             raise PlotError("--what %s: %s has no %s columns (it has: %s)"
                             % (e, results.csv_path, prefix, ", ".join(have) or "none"))
     return list(dict.fromkeys(entries))
@@ -277,12 +279,13 @@ def joint_angle_figures(plt, results, model):
     """{stem: figure} of the joint angles per region, and the free root's motion."""
     figures = {}
     t = results.time
+    q = column_prefix("q")
     dof_joints = model.dof_joints
     for stem, title, joints in joint_regions(model):
         panels = []
         for joint in joints:
             dofs = [d for d, j in zip(model.dof_names, dof_joints)
-                    if j == joint and "q/" + d in results.index]
+                    if j == joint and q + d in results.index]
             if dofs:
                 panels.append((joint, dofs))
         if not panels:
@@ -290,18 +293,18 @@ def joint_angle_figures(plt, results, model):
         fig, axes = _grid(plt, len(panels))
         for ax, (joint, dofs) in zip(axes, panels):
             for d in dofs:
-                _line(ax, t, np.degrees(results["q/" + d]), d, "q/" + d)
+                _line(ax, t, np.degrees(results[q + d]), d, q + d)
             ax.set_title(joint, fontsize=9)
             _finish(ax, "angle [deg]")
         fig.suptitle(results.title("joint angles, %s" % title), fontsize=10)
         figures["joint_angles_" + stem] = fig
     root = model.root_body
-    position = ["q/%s.%s" % (root, c) for c in ("x", "y", "z")]
-    quaternion = ["q/%s.%s" % (root, c) for c in ("qw", "qx", "qy", "qz")]
+    position = ["%s%s.%s" % (q, root, c) for c in ("x", "y", "z")]
+    quaternion = ["%s%s.%s" % (q, root, c) for c in ("qw", "qx", "qy", "qz")]
     if all(c in results.index for c in position + quaternion):
         fig, axes = _grid(plt, 2, width=5.5)
         for c in position:
-            _line(axes[0], t, results[c], c[2:], c)
+            _line(axes[0], t, results[c], c[len(q):], c)
         axes[0].set_title("%s position (world)" % root, fontsize=9)
         _finish(axes[0], "position [m]")
         w, x, y, z = (results[c] for c in quaternion)
@@ -313,7 +316,7 @@ def joint_angle_figures(plt, results, model):
         yaw = np.arctan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))
         for name, angle in (("roll", roll), ("pitch", pitch), ("yaw", yaw)):
             _line(axes[1], t, np.degrees(angle), "%s %s" % (root, name),
-                  "q/%s.qw..qz:%s" % (root, name))
+                  "%s%s.qw..qz:%s" % (q, root, name))
         axes[1].set_title("%s orientation (R = Rz(yaw) Ry(pitch) Rx(roll))" % root, fontsize=9)
         _finish(axes[1], "angle [deg]")
         fig.suptitle(results.title("free root %s" % root), fontsize=10)
@@ -321,9 +324,11 @@ def joint_angle_figures(plt, results, model):
     return figures
 
 
-def muscle_figures(plt, results, model, prefix, what, stem, ylabel):
-    """{stem_<region>: figure} of one per-muscle quantity, one panel per joint."""
+def muscle_figures(plt, results, model, group, what, stem, ylabel):
+    """{stem_<region>: figure} of one per-muscle quantity (a column group), one panel per
+    joint."""
     figures = {}
+    prefix = column_prefix(group)
     t = results.time
     joint_of_dof = dict(zip(model.dof_names, model.dof_joints))
     by_joint = {}
@@ -352,12 +357,14 @@ def muscle_figures(plt, results, model, prefix, what, stem, ylabel):
 
 
 def contact_figure(plt, results):
-    pairs = list(dict.fromkeys(c.split("/")[1] for c in results.prefixed("contact/")))
+    prefix = column_prefix("contact")
+    pairs = list(dict.fromkeys(c[len(prefix):].rsplit("/", 1)[0]
+                               for c in results.group("contact")))
     fig, axes = _grid(plt, 4, width=5.5, height=3.2)
     for ax, (comp, title) in zip(axes, (("fn", "normal force fn"), ("fx", "force x (world)"),
                                         ("fy", "force y (world)"), ("fz", "force z (world)"))):
         for p in pairs:
-            column = "contact/%s/%s" % (p, comp)
+            column = "%s%s/%s" % (prefix, p, comp)
             if column in results.index:
                 _line(ax, results.time, results[column], p, column)
         ax.set_title(title, fontsize=9)
@@ -367,10 +374,11 @@ def contact_figure(plt, results):
 
 
 def energy_figure(plt, results):
-    columns = results.prefixed("energy/")
+    prefix = column_prefix("energy")
+    columns = results.group("energy")
     fig, axes = _grid(plt, len(columns), width=5.5)
     for ax, column in zip(axes, columns):
-        _line(ax, results.time, results[column], column.split("/", 1)[1], column)
+        _line(ax, results.time, results[column], column[len(prefix):], column)
         ax.set_title(column, fontsize=9)
         _finish(ax, "energy [J]")
     fig.suptitle(results.title("energy"), fontsize=10)
@@ -378,8 +386,8 @@ def energy_figure(plt, results):
 
 
 def point_figure(plt, results):
-    names = list(dict.fromkeys(c[len("point/"):].rsplit(".", 1)[0]
-                               for c in results.prefixed("point/")))
+    prefix = column_prefix("point")
+    names = list(dict.fromkeys(c[len(prefix):].rsplit(".", 1)[0] for c in results.group("point")))
     frame = None
     points = results.summary.get("points")
     if isinstance(points, dict) and names and isinstance(points.get(names[0]), dict):
@@ -387,7 +395,7 @@ def point_figure(plt, results):
     fig, axes = _grid(plt, 3, width=4.6)
     for ax, axis in zip(axes, "xyz"):
         for name in names:
-            column = "point/%s.%s" % (name, axis)
+            column = "%s%s.%s" % (prefix, name, axis)
             if column in results.index:
                 y = results[column]
                 _line(ax, results.time, y - y[0], name, column)
@@ -407,10 +415,10 @@ def results_figures(results, what, model):
         if w == "q":
             figures.update(joint_angle_figures(plt, results, model))
         elif w == "a":
-            figures.update(muscle_figures(plt, results, model, "a/", "muscle activities",
+            figures.update(muscle_figures(plt, results, model, "a", "muscle activities",
                                           "activities", "activity a [-]"))
         elif w == "f":
-            figures.update(muscle_figures(plt, results, model, "f/", "muscle forces F_MTU",
+            figures.update(muscle_figures(plt, results, model, "f", "muscle forces F_MTU",
                                           "muscle_forces", "force [N]"))
         elif w == "contact":
             figures.update(contact_figure(plt, results))

@@ -1,0 +1,66 @@
+// The output loop of run_scenario allocates nothing per row: a Recorder, a SummaryAccumulator
+// and a ResultsWriter (files and the in-memory table) record rows with operator new counted
+// (this binary replaces the global operator new).
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <new>
+
+#include "scenario/recorder.hpp"
+#include "scenario/results_writer.hpp"
+
+namespace {
+bool counting = false;
+long allocations = 0;
+}  // namespace
+
+void* operator new(std::size_t size) {
+  if (counting) ++allocations;
+  if (void* p = std::malloc(size ? size : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+  std::free(p);
+}
+
+namespace allmin {
+namespace {
+
+TEST(RunLoopAllocation, NonePerRow) {
+  // relaxed-sitting has contacts, tracked points and path output: every part of a row.
+  const LoadedScenario loaded =
+      load_scenario(std::string(ALLMIN_SCENARIO_DIR) + "/relaxed-sitting.yaml");
+  const Model& model = loaded.model;
+  const Scenario& s = loaded.scenario;
+  ASSERT_TRUE(s.write_paths);
+  ASSERT_FALSE(s.points.empty());
+  ASSERT_FALSE(s.contacts.pairs.empty());
+  Simulation sim(model, s.integrator, {}, s.contacts);
+  sim.reset(0, sim.rest_state(s.initial_q, s.initial_gamma));
+  const ResultsSchema schema = results_schema(model, s);
+  ResultsWriter writer(testing::TempDir() + "/allocation_run", true);
+  RunTable table;
+  constexpr long kRows = 40;
+  writer.begin(model, schema, &table, kRows);
+  Recorder recorder(model, s, schema);
+  SummaryAccumulator accumulator(model, s);
+  const auto record = [&](double t) {
+    recorder.record(t, sim);
+    accumulator.add(sim.data(), sim.contact_data(), recorder.points());
+    writer.write(recorder);
+  };
+  record(0);  // the first row sizes the reused line buffer
+  record(0.001);
+  counting = true;
+  for (long k = 2; k < kRows; ++k) record(0.001 * static_cast<double>(k));
+  counting = false;
+  EXPECT_EQ(allocations, 0);
+  EXPECT_EQ(table.values.size(), static_cast<size_t>(kRows) * schema.columns.size());
+  EXPECT_EQ(accumulator.summary().rows, kRows);
+}
+
+}  // namespace
+}  // namespace allmin
