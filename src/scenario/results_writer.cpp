@@ -1,5 +1,7 @@
 #include "scenario/results_writer.hpp"
 
+#include "io/geometry_json.hpp"
+
 #include <charconv>
 #include <nlohmann/json.hpp>
 #include <span>
@@ -81,36 +83,20 @@ std::vector<int> opensim_state_columns(const Model& model, const ResultsSchema& 
 // What a viewer needs besides the rows and the model file: the root placement (a scenario may
 // override the model's) and the contact geometry, which lives in the scenario.
 void write_scene(const Model& model, const Scenario& scenario, const fs::path& file) {
-  const auto vec = [](const Vec3& v) { return std::vector<double>{v.x(), v.y(), v.z()}; };
-  const auto mat = [](const Mat3& m) {
-    std::vector<double> rows;
-    for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 3; ++c) rows.push_back(m(r, c));
-    return rows;
-  };
   nlohmann::json j;
   j["format"] = "allmin-scene/1";
   j["model"] = fs::absolute(scenario.model_file).lexically_normal().string();
   j["model_name"] = model.name;
   j["root"] = {{"mode", std::string(to_string(model.root_mode))},
                {"body", model.body_names[model.root_body]},
-               {"position", vec(model.root_position)},
-               {"rotation", mat(model.root_rotation)}};
+               {"position", json_vec(model.root_position)},
+               {"rotation", json_mat(model.root_rotation)}};
   j["planes"] = nlohmann::json::array();
-  for (const ContactPlane& p : scenario.contacts.planes) {
-    j["planes"].push_back({{"name", p.name},
-                           {"point", vec(p.point)},
-                           {"normal", vec(p.normal)},
-                           {"frame", p.frame == PlaneFrame::vehicle ? "vehicle" : "world"}});
-  }
+  for (const ContactPlane& p : scenario.contacts.planes) j["planes"].push_back(plane_json(p));
   j["spheres"] = nlohmann::json::array();
   for (const ContactSphere& s : scenario.contacts.spheres) {
     const Vec3 radii = s.ellipsoid() ? s.radii : Vec3::Constant(s.radius);
-    j["spheres"].push_back({{"name", s.name},
-                            {"body", model.body_names[s.body]},
-                            {"center", vec(s.center)},
-                            {"radii", vec(radii)},
-                            {"rotation", mat(s.rotation)}});
+    j["spheres"].push_back(sphere_json(s, model.body_names[s.body], radii));
   }
   j["pairs"] = nlohmann::json::array();
   for (int i = 0; i < static_cast<int>(scenario.contacts.pairs.size()); ++i)
@@ -143,10 +129,9 @@ std::string summary_json(const Scenario& scenario, const RunSummary& summary) {
                                {"normal_force", summary.peak_contact_force}};
   }
   for (const PointExcursion& e : summary.excursions) {
-    const auto vec = [](const Vec3& v) { return std::vector<double>{v.x(), v.y(), v.z()}; };
     j["points"][e.name] = {{"frame", summary.point_frame},
-                           {"min_displacement", vec(e.min_displacement)},
-                           {"max_displacement", vec(e.max_displacement)},
+                           {"min_displacement", json_vec(e.min_displacement)},
+                           {"max_displacement", json_vec(e.max_displacement)},
                            {"max_distance", e.max_distance}};
   }
   return j.dump(2) + "\n";

@@ -11,6 +11,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "io/geometry_json.hpp"
 #include "io/input_error.hpp"
 #include "model/data.hpp"
 #include "model/load_model.hpp"
@@ -52,16 +53,6 @@ std::string base64(const void* bytes, size_t size) {
 template <typename T>
 std::string base64(const std::vector<T>& v) {
   return base64(v.data(), v.size() * sizeof(T));
-}
-
-std::vector<double> vec(const Vec3& v) {
-  return {v.x(), v.y(), v.z()};
-}
-std::vector<double> mat(const Mat3& m) {
-  std::vector<double> out;
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) out.push_back(m(r, c));
-  return out;
 }
 
 std::string read_file(const fs::path& file, const char* what) {
@@ -258,9 +249,10 @@ json page_data(const ViewerOptions& options, const Model& model, const Scene& sc
     j["bodies"].push_back(
         {{"name", model.body_names[b]},
          {"parent", model.body_parent[b]},
-         {"color", vec(model.body_color[b])},
-         {"com", vec(model.body_com[b])},
-         {"shape", {{"rx", g.r_x}, {"ry", g.r_y}, {"hz", g.h_z}, {"rotation", mat(g.rotation)}}}});
+         {"color", json_vec(model.body_color[b])},
+         {"com", json_vec(model.body_com[b])},
+         {"shape",
+          {{"rx", g.r_x}, {"ry", g.r_y}, {"hz", g.h_z}, {"rotation", json_mat(g.rotation)}}}});
   }
   j["muscles"] = json::array();
   for (int m = 0; m < model.nmuscle(); ++m) {
@@ -271,25 +263,14 @@ json page_data(const ViewerOptions& options, const Model& model, const Scene& sc
   }
   j["path_points"] = json::array();
   for (const PathPoint& p : model.path_points)
-    j["path_points"].push_back({{"body", p.body}, {"point", vec(p.center)}});
+    j["path_points"].push_back({{"body", p.body}, {"point", json_vec(p.center)}});
   j["moving_points"] = fr.moving_points;
   j["dofs"] = std::vector<std::string>(model.dof_names.end() - njc, model.dof_names.end());
   j["planes"] = json::array();
-  for (const ContactPlane& p : scene.planes) {
-    j["planes"].push_back({{"name", p.name},
-                           {"point", vec(p.point)},
-                           {"normal", vec(p.normal)},
-                           {"frame", p.frame == PlaneFrame::vehicle ? "vehicle" : "world"}});
-  }
+  for (const ContactPlane& p : scene.planes) j["planes"].push_back(plane_json(p));
   j["spheres"] = json::array();
-  for (size_t i = 0; i < scene.spheres.size(); ++i) {
-    const ContactSphere& s = scene.spheres[i];
-    j["spheres"].push_back({{"name", s.name},
-                            {"body", sphere_body[i]},
-                            {"center", vec(s.center)},
-                            {"radii", vec(s.radii)},
-                            {"rotation", mat(s.rotation)}});
-  }
+  for (size_t i = 0; i < scene.spheres.size(); ++i)
+    j["spheres"].push_back(sphere_json(scene.spheres[i], sphere_body[i], scene.spheres[i].radii));
   j["arrays"] = {{"time", base64(fr.time)},       {"body_pose", base64(fr.body_pose)},
                  {"moving", base64(fr.moving)},   {"moving_on", base64(fr.moving_on)},
                  {"vehicle", base64(fr.vehicle)}, {"activity", base64(fr.activity)},
