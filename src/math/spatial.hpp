@@ -9,7 +9,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>  // cross products
 
-#include "model/model.hpp"
+#include "math/types.hpp"
 
 namespace allmin {
 

@@ -11,6 +11,7 @@
 #include <set>
 
 #include "model/load_model.hpp"
+#include "model/muscle_parameters.hpp"
 #include "model/parse_model.hpp"
 #include "muscles/mtu.hpp"
 
@@ -63,7 +64,6 @@ class ModelCompiler {
     compile_tree();
     for (int b = 0; b < model_.nbody(); ++b) model_.body_depth.push_back(depth_of(b));
     compile_muscles();
-    model_.muscle_constant_arrays = mtu_constant_arrays(model_.muscle_constants);
     return std::move(model_);
   }
 
@@ -384,25 +384,9 @@ class ModelCompiler {
     for (const auto& [name, f] : m.overrides) value[name] = f.value;
     for (const auto& [name, f] : m.specific) value[name] = f.value;
     MuscleParameters p;
-    p.F_max = value.at("F_max");
-    p.l_CEopt = value.at("l_CEopt");
-    p.dW_asc = value.at("dW_asc");
-    p.l_SEE0 = value.at("l_SEE0");
-    p.dW_des = value.at("dW_des");
-    p.nu_des = value.at("nu_des");
-    p.nu_asc = value.at("nu_asc");
-    p.A_rel0 = value.at("A_rel0");
-    p.B_rel0 = value.at("B_rel0");
-    p.S_e = value.at("S_e");
-    p.F_e = value.at("F_e");
-    p.L_PEE0 = value.at("L_PEE0");
-    p.nu_PEE = value.at("nu_PEE");
-    p.F_PEE = value.at("F_PEE");
-    p.dU_SEEnll = value.at("dU_SEEnll");
-    p.dU_SEEl = value.at("dU_SEEl");
-    p.dF_SEE0 = value.at("dF_SEE0");
-    p.D_SE = value.at("D_SE");
-    p.R_SE = value.at("R_SE");
+    for (const MuscleParameterInfo& info : kMuscleParameters) {
+      p.*info.field = value.at(std::string(info.name));
+    }
     const auto where = [&](const char* name) -> const Field<double>& {
       if (auto it = m.overrides.find(name); it != m.overrides.end()) return it->second;
       return spec_.muscle_parameters->at(name);
@@ -429,8 +413,9 @@ class ModelCompiler {
       unique(seen, m.name, "muscle");
       model_.muscle_names.push_back(m.name.value);
       model_.muscle_type.push_back(m.type);
-      model_.muscle_params.push_back(muscle_parameters(m));
-      model_.muscle_constants.push_back(mtu_constants(model_.muscle_params.back()));
+      const MuscleParameters parameters = muscle_parameters(m);
+      model_.muscle_params.push_back(parameters);
+      model_.muscle_constants.push_back(mtu_constants(parameters));
 
       const int origin = body_ref(m.path.front().body);
       const int insertion = body_ref(m.path.back().body);

@@ -13,7 +13,7 @@
 
 #include "math/spatial.hpp"
 #include "model/model.hpp"
-#include "muscles/mtu.hpp"
+#include "model/mtu_forces.hpp"
 
 namespace allmin {
 

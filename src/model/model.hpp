@@ -12,13 +12,11 @@
 #include <string_view>
 #include <vector>
 
-#include "muscles/mtu_constants.hpp"
+#include "math/types.hpp"
+#include "model/mtu_constants.hpp"
+#include "model/muscle_parameters.hpp"
 
 namespace allmin {
-
-using Vec2 = Eigen::Vector2d;
-using Vec3 = Eigen::Vector3d;
-using Mat3 = Eigen::Matrix3d;
 
 enum class JointType { revolute, universal, fixed };
 enum class RootMode { fixed, prescribed, free };
@@ -38,21 +36,6 @@ std::string_view to_string(RhoModel model);
 struct EllipticCylinder {
   double r_x = 0, r_y = 0, h_z = 0;
   Mat3 rotation = Mat3::Identity();
-};
-
-// All parameters of one muscle-tendon unit after applying overrides (Haeufle et al. 2014;
-// seed Table 4 for the first four, Table 5 / reference sheet for the rest).
-struct MuscleParameters {
-  double F_max = 0;    // N, maximum isometric force
-  double l_CEopt = 0;  // m, optimal CE length
-  double dW_asc = 0;   // width of the ascending force-length branch
-  double l_SEE0 = 0;   // m, SEE rest length
-  double dW_des = 0, nu_des = 0, nu_asc = 0;
-  double A_rel0 = 0, B_rel0 = 0;  // B_rel0 in 1/s
-  double S_e = 0, F_e = 0;
-  double L_PEE0 = 0, nu_PEE = 0, F_PEE = 0;
-  double dU_SEEnll = 0, dU_SEEl = 0, dF_SEE0 = 0;  // dF_SEE0 as a fraction of F_max
-  double D_SE = 0, R_SE = 0;
 };
 
 // Activation dynamics (seed eqs. 3-4; Hatze 1977, Rockenfeller & Guenther 2018).
@@ -149,7 +132,7 @@ struct Model {
   // Muscle-tendon units (nmuscle), in file order.
   std::vector<std::string> muscle_names;
   std::vector<std::string> muscle_type;  // seed Table 4 abbreviation, may be empty
-  std::vector<MuscleParameters> muscle_params;
+  MuscleParameterArrays muscle_params;   // one array per parameter (model/muscle_parameters.hpp)
   std::vector<int> muscle_spanadr, muscle_spannum;  // into span_dof
   std::vector<int> span_dof;
   std::vector<int> muscle_pathadr, muscle_pathnum;  // into path_points (origin ... insertion)
@@ -158,8 +141,7 @@ struct Model {
   // MTU length can depend on. Superset of the spanned DoFs (a universal joint's other axis).
   std::vector<int> muscle_dofadr, muscle_dofnum;
   std::vector<int> muscle_dof;
-  std::vector<MtuConstants> muscle_constants;  // derived from muscle_params once
-  MtuConstantArrays muscle_constant_arrays;    // the same, one array per constant
+  MtuConstantArrays muscle_constants;  // derived from muscle_params once, one array per constant
   // Paths of fixed via points only (all half-axes zero, as in the seed) have fixed segments.
   // Those between two points on one body have a constant length, summed once into
   // muscle_rigid_length; the others are listed here, each with the DoFs on the tree path

@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "math/spatial.hpp"
+#include "model/muscle_parameters.hpp"
 #include "model/yaml_reader.hpp"
 
 namespace allmin {
@@ -169,9 +170,9 @@ class ModelParser {
       if (!all_required && !map.has(name)) continue;
       const YAML::Node value = map.required(name);
       const std::string f = map.field(name);
-      // R_SE may be 0 (no force-dependent damping); every other parameter is strictly positive.
+      const bool may_be_zero = muscle_parameter(name).range == MuscleParameterRange::non_negative;
       params[name] = field_of(
-          name == "R_SE" ? reader_.non_negative(value, f) : reader_.positive(value, f), value, f);
+          may_be_zero ? reader_.non_negative(value, f) : reader_.positive(value, f), value, f);
     }
     if (map.has("source")) reader_.string(map.optional("source"), map.field("source"));
     return params;
@@ -346,9 +347,10 @@ class ModelParser {
   }
 
   void parse_muscle(const YAML::Node& node, const std::string& field) {
-    MapReader map(reader_, node, field,
-                  {"name", "type", "spans", "F_max", "l_CEopt", "dW_asc", "l_SEE0", "overrides",
-                   "path", "source"});
+    std::vector<std::string> keys = {"name", "type", "spans"};
+    for (const std::string& name : specific_muscle_parameter_names()) keys.push_back(name);
+    keys.insert(keys.end(), {"overrides", "path", "source"});
+    MapReader map(reader_, node, field, keys);
     MuscleSpec muscle;
     muscle.loc = map.loc();
     muscle.name = name_field(map, "name");
@@ -402,15 +404,27 @@ class ModelParser {
 
 }  // namespace
 
+namespace {
+
+std::vector<std::string> muscle_parameter_names(MuscleParameterGroup group) {
+  std::vector<std::string> names;
+  for (const MuscleParameterInfo& p : kMuscleParameters) {
+    if (p.group == group) names.emplace_back(p.name);
+  }
+  return names;
+}
+
+}  // namespace
+
 const std::vector<std::string>& nonspecific_muscle_parameter_names() {
-  static const std::vector<std::string> names = {
-      "dW_des", "nu_des", "nu_asc",    "A_rel0",  "B_rel0",  "S_e",  "F_e", "L_PEE0",
-      "nu_PEE", "F_PEE",  "dU_SEEnll", "dU_SEEl", "dF_SEE0", "D_SE", "R_SE"};
+  static const std::vector<std::string> names =
+      muscle_parameter_names(MuscleParameterGroup::nonspecific);
   return names;
 }
 
 const std::vector<std::string>& specific_muscle_parameter_names() {
-  static const std::vector<std::string> names = {"F_max", "l_CEopt", "dW_asc", "l_SEE0"};
+  static const std::vector<std::string> names =
+      muscle_parameter_names(MuscleParameterGroup::specific);
   return names;
 }
 

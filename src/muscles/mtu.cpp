@@ -1,20 +1,8 @@
 #include "muscles/mtu.hpp"
 
-#include <algorithm>
 #include <cmath>
-#include <utility>
 
 namespace allmin {
-
-PowerLaw::PowerLaw(double nu) : nu_(nu) {
-  const double twice = 2 * nu;
-  if (nu >= 0 && nu <= 8 && twice == std::floor(twice)) {
-    whole_ = static_cast<int>(std::floor(nu));
-    half_ = twice != 2 * whole_;
-  } else {
-    general_ = true;
-  }
-}
 
 MtuConstants mtu_constants(const MuscleParameters& p) {
   MtuConstants c;
@@ -43,46 +31,6 @@ MtuConstants mtu_constants(const MuscleParameters& p) {
   c.d_SEmax = p.D_SE * p.F_max * p.A_rel0 / (p.l_CEopt * p.B_rel0);
   c.R_SE = p.R_SE;
   return c;
-}
-
-MtuConstantArrays mtu_constant_arrays(const std::vector<MtuConstants>& constants) {
-  MtuConstantArrays a;
-  if (constants.empty()) return a;
-  const MtuConstants& first = constants.front();
-  a.uniform = std::all_of(constants.begin(), constants.end(), [&](const MtuConstants& c) {
-    return c.pow_asc == first.pow_asc && c.pow_des == first.pow_des && c.pow_PEE == first.pow_PEE &&
-           c.pow_SEE == first.pow_SEE;
-  });
-  if (!a.uniform) return a;
-  a.pow_asc = first.pow_asc;
-  a.pow_des = first.pow_des;
-  a.pow_PEE = first.pow_PEE;
-  a.pow_SEE = first.pow_SEE;
-  const std::pair<std::vector<double> MtuConstantArrays::*, double MtuConstants::*> fields[] = {
-      {&MtuConstantArrays::F_max, &MtuConstants::F_max},
-      {&MtuConstantArrays::inv_F_max, &MtuConstants::inv_F_max},
-      {&MtuConstantArrays::l_CEopt, &MtuConstants::l_CEopt},
-      {&MtuConstantArrays::inv_l_CEopt, &MtuConstants::inv_l_CEopt},
-      {&MtuConstantArrays::inv_width_asc, &MtuConstants::inv_width_asc},
-      {&MtuConstantArrays::inv_width_des, &MtuConstants::inv_width_des},
-      {&MtuConstantArrays::l_PEE0, &MtuConstants::l_PEE0},
-      {&MtuConstantArrays::K_PEE, &MtuConstants::K_PEE},
-      {&MtuConstantArrays::l_SEE0, &MtuConstants::l_SEE0},
-      {&MtuConstantArrays::l_SEEnll, &MtuConstants::l_SEEnll},
-      {&MtuConstantArrays::K_SEEnl, &MtuConstants::K_SEEnl},
-      {&MtuConstantArrays::K_SEEl, &MtuConstants::K_SEEl},
-      {&MtuConstantArrays::dF_SEE0, &MtuConstants::dF_SEE0},
-      {&MtuConstantArrays::A_rel0, &MtuConstants::A_rel0},
-      {&MtuConstantArrays::B_rel0, &MtuConstants::B_rel0},
-      {&MtuConstantArrays::S_e, &MtuConstants::S_e},
-      {&MtuConstantArrays::F_e, &MtuConstants::F_e},
-      {&MtuConstantArrays::d_SEmax, &MtuConstants::d_SEmax},
-      {&MtuConstantArrays::R_SE, &MtuConstants::R_SE},
-  };
-  for (const auto& [array, constant] : fields) {
-    for (const MtuConstants& c : constants) (a.*array).push_back(c.*constant);
-  }
-  return a;
 }
 
 namespace {

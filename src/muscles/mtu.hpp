@@ -9,25 +9,13 @@
 #include <cmath>
 
 #include "model/model.hpp"
-#include "muscles/mtu_constants.hpp"
+#include "model/mtu_constants.hpp"
+#include "model/mtu_forces.hpp"
 
 namespace allmin {
 
-// Derives the constants of one MTU (compile_model stores them in Model::muscle_constants).
+// Derives the constants of one MTU (compile_model appends them to Model::muscle_constants).
 MtuConstants mtu_constants(const MuscleParameters& p);
-// The same constants of all MTUs, one array per constant (Model::muscle_constant_arrays).
-MtuConstantArrays mtu_constant_arrays(const std::vector<MtuConstants>& constants);
-
-// Which solution of the force balance produced dl_CE.
-enum class MtuBranch { concentric, eccentric, no_real_root };
-
-struct MtuForces {
-  double F_MTU = 0;                                  // N, = F_SEE + F_SDE = F_CE + F_PEE
-  double dl_CE = 0;                                  // m/s
-  double F_SEE = 0, F_PEE = 0, F_CE = 0, F_SDE = 0;  // N
-  double F_isom = 0;                                 // normalised force-length factor
-  MtuBranch branch = MtuBranch::concentric;
-};
 
 // The element laws (inline: the MTU evaluation and the equilibrium search call them per step).
 // F_isom = exp(isometric_exponent): the exponent alone lets a stage batch the exp calls.

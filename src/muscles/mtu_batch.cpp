@@ -98,8 +98,8 @@ void isometric_exponents_four(const MtuConstantArrays& c, int first, const doubl
                               double* exponent) {
   const Lanes stretch = load(l_CE) - load(c.l_CEopt, first);
   // Each power law also runs on the other branch's (negative) argument: NaN, not selected.
-  const Lanes descending = -power(c.pow_des, stretch * load(c.inv_width_des, first));
-  const Lanes ascending = -power(c.pow_asc, -stretch * load(c.inv_width_asc, first));
+  const Lanes descending = -power(c.pow_des[first], stretch * load(c.inv_width_des, first));
+  const Lanes ascending = -power(c.pow_asc[first], -stretch * load(c.inv_width_asc, first));
   store(select(stretch >= 0, descending, ascending), exponent);
 }
 
@@ -134,11 +134,12 @@ void evaluate_four_mtus(const MtuConstantArrays& c, int first, const double* F_i
 
   // The element laws (mtu.hpp); the power laws' arguments clamped at 0 where not selected.
   const Lanes l_PEE0 = load(c.l_PEE0, first);
-  const Lanes F_PEE = select(
-      l_CE > l_PEE0, load(c.K_PEE, first) * power(c.pow_PEE, max0(l_CE - l_PEE0)), broadcast(0.0));
+  const Lanes F_PEE =
+      select(l_CE > l_PEE0, load(c.K_PEE, first) * power(c.pow_PEE[first], max0(l_CE - l_PEE0)),
+             broadcast(0.0));
   const Lanes l_SEE = abs(load(l_MTU) - l_CE);
   const Lanes l_SEE0 = load(c.l_SEE0, first), l_SEEnll = load(c.l_SEEnll, first);
-  const Lanes nonlinear = load(c.K_SEEnl, first) * power(c.pow_SEE, max0(l_SEE - l_SEE0));
+  const Lanes nonlinear = load(c.K_SEEnl, first) * power(c.pow_SEE[first], max0(l_SEE - l_SEE0));
   const Lanes linear = load(c.dF_SEE0, first) + load(c.K_SEEl, first) * (l_SEE - l_SEEnll);
   const Lanes F_SEE =
       select(l_SEE <= l_SEE0, broadcast(0.0), select(l_SEE < l_SEEnll, nonlinear, linear));

@@ -1,6 +1,6 @@
 // Four MTUs per instruction: the element laws, the force balance and the activity of
 // muscles/mtu.hpp and muscles/activation.hpp on four lanes at once (an AVX2 register with
-// -march=x86-64-v3), from the structure-of-arrays constants Model::muscle_constant_arrays.
+// -march=x86-64-v3), from the structure-of-arrays constants Model::muscle_constants.
 //
 // Every lane computes what the scalar functions compute, with the same operations in the same
 // order; where the scalar code branches, the lanes compute both sides and select. The results

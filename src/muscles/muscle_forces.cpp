@@ -11,7 +11,7 @@ namespace allmin {
 void muscle_forces(const Model& model, Data& data) {
   const int nm = model.nmuscle();
   // Four MTUs at a time where the constants allow it (mtu_batch.hpp), the rest one by one.
-  const MtuConstantArrays& arrays = model.muscle_constant_arrays;
+  const MtuConstantArrays& arrays = model.muscle_constants;
   const int batched = arrays.uniform ? nm - nm % kMtuLanes : 0;
   const double* l_CE = data.muscle_lce.data();
   double* F_isom = data.muscle_isometric.data();

@@ -173,7 +173,8 @@ TEST_F(Bundled, EveryDofButTheWristsHasAnAgonistAntagonistPair) {
 
 TEST_F(Bundled, NonSpecificParametersOfTheStandardSet) {
   // Reference sheet, muscle-model.md section 1, "standard set (2017)" column.
-  for (const MuscleParameters& p : model().muscle_params) {
+  for (int m = 0; m < model().nmuscle(); ++m) {
+    const MuscleParameters p = model().muscle_params[m];
     EXPECT_EQ(p.dW_des, 0.45);
     EXPECT_EQ(p.nu_des, 1.5);
     EXPECT_EQ(p.nu_asc, 3.0);

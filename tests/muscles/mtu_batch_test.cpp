@@ -64,21 +64,37 @@ void expect_close(double batched, double scalar, double scale, const char* what,
 
 TEST(MtuBatch, BundledConstantsAreUniform) {
   // The standard parameter set gives every MTU the same exponents, so the stage is batched.
-  EXPECT_TRUE(bundled().muscle_constant_arrays.uniform);
-  EXPECT_EQ(bundled().muscle_constant_arrays.F_max.size(), bundled().muscle_constants.size());
+  EXPECT_TRUE(bundled().muscle_constants.uniform);
+  EXPECT_EQ(bundled().muscle_constants.size(), bundled().nmuscle());
+  EXPECT_EQ(bundled().muscle_constants.pow_SEE.size(), bundled().muscle_constants.R_SE.size());
 }
 
 TEST(MtuBatch, DifferentExponentsFallBackToScalar) {
-  std::vector<MtuConstants> constants = bundled().muscle_constants;
-  MuscleParameters p = bundled().muscle_params[1];
-  p.nu_PEE = 3.0;
-  constants[1] = mtu_constants(p);
-  EXPECT_FALSE(mtu_constant_arrays(constants).uniform);
+  MtuConstantArrays constants;
+  for (int m = 0; m < 3; ++m) {
+    MuscleParameters p = bundled().muscle_params[m];
+    if (m == 1) p.nu_PEE = 3.0;
+    constants.push_back(mtu_constants(p));
+    EXPECT_EQ(constants.uniform, m == 0);
+  }
+}
+
+// The store gives back what was put in, field by field.
+TEST(MtuBatch, GatheredConstantsEqualTheDerivedOnes) {
+  const Model& model = bundled();
+  for (int m = 0; m < model.nmuscle(); ++m) {
+    const MtuConstants stored = model.muscle_constants[m];
+    const MtuConstants derived = mtu_constants(model.muscle_params[m]);
+#define ALLMIN_X(name) EXPECT_EQ(stored.name, derived.name) << #name << " of MTU " << m;
+    ALLMIN_MTU_CONSTANTS(ALLMIN_X)
+    ALLMIN_MTU_POWER_LAWS(ALLMIN_X)
+#undef ALLMIN_X
+  }
 }
 
 TEST(MtuBatch, FourMtusMatchTheScalarEvaluation) {
   const Model& model = bundled();
-  const MtuConstantArrays& arrays = model.muscle_constant_arrays;
+  const MtuConstantArrays& arrays = model.muscle_constants;
   std::mt19937 rng(2014);
   int branches[3] = {0, 0, 0};
   for (int sample = 0; sample < 4000; ++sample) {
@@ -117,7 +133,7 @@ TEST(MtuBatch, IsometricExponentsMatchTheScalarOnes) {
     const int first = kMtuLanes * (sample % (model.nmuscle() / kMtuLanes));
     const LaneInputs in = random_inputs(model, first, rng);
     double exponent[kMtuLanes];
-    isometric_exponents_four(model.muscle_constant_arrays, first, in.l_CE, exponent);
+    isometric_exponents_four(model.muscle_constants, first, in.l_CE, exponent);
     for (int i = 0; i < kMtuLanes; ++i) {
       const double s = isometric_exponent(model.muscle_constants[first + i], in.l_CE[i]);
       EXPECT_LE(std::abs(exponent[i] - s), kTolerance * (1 + std::abs(s)));
@@ -142,7 +158,7 @@ TEST(MtuBatch, ActivitiesMatchTheScalarOnes) {
         gamma[i] = unit(rng) < 0.05 ? 0.0 : unit(rng);
         l_CE[i] = model.muscle_constants[first + i].l_CEopt * 3.5 * unit(rng);
       }
-      activities_four(p, model.muscle_constant_arrays, first, gamma, l_CE, a);
+      activities_four(p, model.muscle_constants, first, gamma, l_CE, a);
       for (int i = 0; i < kMtuLanes; ++i) {
         const double relative = l_CE[i] * model.muscle_constants[first + i].inv_l_CEopt;
         if (rho_model == RhoModel::hatze_1977 && relative >= p.k) ++saturated;

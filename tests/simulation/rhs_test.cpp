@@ -11,6 +11,7 @@
 #include "multibody/dynamics.hpp"
 #include "multibody/kinematics.hpp"
 #include "muscles/activation.hpp"
+#include "muscles/mtu.hpp"
 #include "muscles/muscle_path.hpp"
 #include "random_models.hpp"
 #include "simulation/rhs.hpp"
