@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "model/model.hpp"
+#include "muscles/lane_ops.hpp"
 
 namespace allmin {
 
@@ -22,12 +23,20 @@ inline double calcium_rate(const ActivationParameters& p, double u, double gamma
 // which has a pole at l_CE = k l_CEopt (2.9 l_CEopt, far beyond physiological lengths); there
 // and beyond it returns +infinity, so the activity tends to its limit 1 from below.
 
-inline double calcium_sensitivity_relative(const ActivationParameters& p, double relative) {
-  relative = std::max(relative, 0.0);
-  const double rho = p.gamma_c * p.rho0 * relative;
+// Written once for one MTU (T = double) and four in lanes (muscles/mtu_batch.cpp, LaneOps).
+template <class T>
+[[gnu::always_inline]] inline T calcium_sensitivity_of(const ActivationParameters& p, T relative) {
+  using O = LaneOps<T>;
+  relative = O::max0(relative);
+  const T rho = p.gamma_c * p.rho0 * relative;
   if (p.rho_model == RhoModel::rockenfeller_guenther_2018) return rho;
-  if (relative >= p.k) return std::numeric_limits<double>::infinity();
-  return rho * (p.k - 1) / (p.k - relative);
+  return O::if_else(
+      relative >= p.k, [&] { return O::broadcast(std::numeric_limits<double>::infinity()); },
+      [&] { return rho * (p.k - 1) / (p.k - relative); });
+}
+
+inline double calcium_sensitivity_relative(const ActivationParameters& p, double relative) {
+  return calcium_sensitivity_of(p, relative);
 }
 
 inline double calcium_sensitivity(const ActivationParameters& p, double l_CE, double l_CEopt) {
@@ -35,13 +44,33 @@ inline double calcium_sensitivity(const ActivationParameters& p, double l_CE, do
 }
 
 // Eq. 4 at the relative CE length l_CE / l_CEopt.
+template <class T>
+[[gnu::always_inline]] inline T activity_of(const ActivationParameters& p, T gamma, T relative) {
+  using O = LaneOps<T>;
+  const T rho = calcium_sensitivity_of(p, relative);
+  return O::if_else(
+      rho == std::numeric_limits<double>::infinity(),
+      [&] {
+        return O::if_else(
+            gamma > 0, [&] { return O::broadcast(1.0); }, [&] { return O::broadcast(p.a0); });
+      },
+      [&] {
+        const T g = O::max0(gamma) * rho;
+        // nu = 3 (and 2) as products: pow is the single most expensive call here otherwise.
+        T w;
+        if (p.nu == 3) {
+          w = g * g * g;
+        } else if (p.nu == 2) {
+          w = g * g;
+        } else {
+          w = O::pow(g, p.nu);
+        }
+        return (p.a0 + w) / (1 + w);
+      });
+}
+
 inline double activity_relative(const ActivationParameters& p, double gamma, double relative) {
-  const double rho = calcium_sensitivity_relative(p, relative);
-  if (rho == std::numeric_limits<double>::infinity()) return gamma > 0 ? 1.0 : p.a0;
-  const double g = std::max(gamma, 0.0) * rho;
-  // nu = 3 (and 2) as products: pow is the single most expensive call here otherwise.
-  const double w = p.nu == 3 ? g * g * g : p.nu == 2 ? g * g : std::pow(g, p.nu);
-  return (p.a0 + w) / (1 + w);
+  return activity_of(p, gamma, relative);
 }
 
 // Eq. 4: a = (a0 + w) / (1 + w), w = (gamma rho)^nu; gamma and l_CE below 0 count as 0.

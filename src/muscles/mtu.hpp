@@ -11,18 +11,18 @@
 #include "model/model.hpp"
 #include "model/mtu_constants.hpp"
 #include "model/mtu_forces.hpp"
+#include "muscles/mtu_equations.hpp"
 
 namespace allmin {
 
 // Derives the constants of one MTU (compile_model appends them to Model::muscle_constants).
 MtuConstants mtu_constants(const MuscleParameters& p);
 
-// The element laws (inline: the MTU evaluation and the equilibrium search call them per step).
+// The element laws (inline: the MTU evaluation and the equilibrium search call them per step),
+// the scalar instantiations of muscles/mtu_equations.hpp.
 // F_isom = exp(isometric_exponent): the exponent alone lets a stage batch the exp calls.
 inline double isometric_exponent(const MtuConstants& c, double l_CE) {
-  const double stretch = l_CE - c.l_CEopt;
-  return stretch >= 0 ? -c.pow_des(stretch * c.inv_width_des)
-                      : -c.pow_asc(-stretch * c.inv_width_asc);
+  return isometric_exponent_of(c, l_CE);
 }
 
 // F_isom, dimensionless.
@@ -32,14 +32,12 @@ inline double isometric_force(const MtuConstants& c, double l_CE) {
 
 // F_PEE [N].
 inline double pee_force(const MtuConstants& c, double l_CE) {
-  return l_CE > c.l_PEE0 ? c.K_PEE * c.pow_PEE(l_CE - c.l_PEE0) : 0.0;
+  return pee_force_of(c, l_CE);
 }
 
 // F_SEE [N] at tendon length l_SEE.
 inline double see_force(const MtuConstants& c, double l_SEE) {
-  if (l_SEE <= c.l_SEE0) return 0.0;
-  if (l_SEE < c.l_SEEnll) return c.K_SEEnl * c.pow_SEE(l_SEE - c.l_SEE0);
-  return c.dF_SEE0 + c.K_SEEl * (l_SEE - c.l_SEEnll);
+  return see_force_of(c, l_SEE);
 }
 
 // The full MTU: solves the force balance F_CE + F_PEE = F_SEE + F_SDE for dl_CE in closed form.

@@ -2,10 +2,11 @@
 // muscles/mtu.hpp and muscles/activation.hpp on four lanes at once (an AVX2 register with
 // -march=x86-64-v3), from the structure-of-arrays constants Model::muscle_constants.
 //
-// Every lane computes what the scalar functions compute, with the same operations in the same
-// order; where the scalar code branches, the lanes compute both sides and select. The results
-// can still differ from the scalar ones by rounding: the compiler may fuse a multiply and an
-// add (FMA) in one and not the other. tests/muscles/mtu_batch_test.cpp compares the two.
+// The MTU equations are the scalar ones: one template (muscles/mtu_equations.hpp) instantiated
+// for double and for four lanes; where the scalar code branches, the lanes compute both sides
+// and select. The results can still differ from the scalar ones by rounding: GCC may fuse a
+// multiply and an add (FMA) in one instantiation and not in the other, as the vector and the
+// scalar code are optimised separately. tests/muscles/mtu_batch_test.cpp compares the two.
 #pragma once
 
 #include "model/model.hpp"
