@@ -1,0 +1,376 @@
+// The Simulation class (simulation/) and its muscle-level controllers (controllers/).
+#include <pybind11/functional.h>
+#include <pybind11/stl.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "binding.hpp"
+#include "controllers/lambda_controller.hpp"
+#include "controllers/reflex_controller.hpp"
+#include "simulation/simulation.hpp"
+
+namespace py = pybind11;
+using allmin::Model;
+using namespace allmin::python;
+
+namespace {
+
+// ---- Controllers ------------------------------------------------------------------------------
+
+// The model indices of `muscles` (None: all muscles), or a KeyError naming a bad one.
+std::vector<int> muscle_indices(const Model& m,
+                                const std::optional<std::vector<std::string>>& muscles) {
+  std::vector<int> out;
+  if (!muscles) {
+    for (int i = 0; i < m.nmuscle(); ++i) out.push_back(i);
+    return out;
+  }
+  for (const auto& name : *muscles) out.push_back(muscle_index(m, name));
+  if (out.empty()) throw py::value_error("muscles: lists no muscle");
+  return out;
+}
+
+// A per-muscle value: None (keep `fallback`), a number for all, a sequence (one per listed
+// muscle) or a dict {muscle name: value} (the others keep `fallback`).
+std::vector<double> per_muscle_values(const Model& m, const std::vector<int>& muscles,
+                                      const py::object& value, double fallback, const char* name) {
+  std::vector<double> out(muscles.size(), fallback);
+  if (value.is_none()) return out;
+  if (py::isinstance<py::dict>(value)) {
+    for (const auto& [key, v] : value.cast<py::dict>()) {
+      const int id = muscle_index(m, key.cast<std::string>());
+      const auto at = std::find(muscles.begin(), muscles.end(), id);
+      if (at == muscles.end()) {
+        throw py::value_error(std::string(name) + ": muscle '" + key.cast<std::string>() +
+                              "' is not among the controller's muscles");
+      }
+      out[at - muscles.begin()] = v.cast<double>();
+    }
+    return out;
+  }
+  if (py::isinstance<py::float_>(value) || py::isinstance<py::int_>(value)) {
+    out.assign(muscles.size(), value.cast<double>());
+    return out;
+  }
+  const auto list = value.cast<std::vector<double>>();
+  if (list.size() != muscles.size()) {
+    throw py::value_error(std::string(name) + " has " + std::to_string(list.size()) +
+                          " entries for " + std::to_string(muscles.size()) + " muscles");
+  }
+  return list;
+}
+
+// A controller in Python: callback(t, lce, dlce, u_open) -> u, arrays over its muscles (in the
+// order given), lce and dlce delayed by `delay`. Called in every right-hand side, with the GIL
+// held (the simulation is stepped from Python): each call builds four small arrays and runs
+// Python code, tens of microseconds against a few for the whole built-in right-hand side.
+class PythonController : public allmin::Controller {
+ public:
+  PythonController(std::vector<int> muscles, double delay, py::function callback)
+      : Controller(std::move(muscles), delay), callback_(std::move(callback)) {}
+  std::string kind() const override { return "callback"; }
+
+  void command(const Model&, const allmin::ControllerInput& in, Eigen::VectorXd& u) override {
+    const std::vector<int>& ids = muscles();
+    const auto n = static_cast<py::ssize_t>(ids.size());
+    py::array_t<double> lce(n), dlce(n), open(n);
+    for (py::ssize_t i = 0; i < n; ++i) {
+      lce.mutable_at(i) = in.lce[ids[i]];
+      dlce.mutable_at(i) = in.dlce[ids[i]];
+      open.mutable_at(i) = u[ids[i]];
+    }
+    const Array out = Array::ensure(callback_(in.t, lce, dlce, open));
+    if (!out || out.ndim() != 1 || out.shape(0) != n) {
+      throw std::runtime_error("the controller callback must return " + std::to_string(n) +
+                               " values (one per controlled muscle)");
+    }
+    for (py::ssize_t i = 0; i < n; ++i) {
+      if (!std::isfinite(out.at(i))) {
+        throw std::runtime_error("the controller callback returned a non-finite u");
+      }
+      u[ids[i]] = out.at(i);
+    }
+  }
+
+ private:
+  py::function callback_;
+};
+
+py::dict controller_dict(const Model& m, const allmin::Controller& c) {
+  py::dict d;
+  d["kind"] = c.kind();
+  std::vector<std::string> names;
+  for (const int i : c.muscles()) names.push_back(m.muscle_names[i]);
+  d["muscles"] = names;
+  d["delay"] = c.delay();
+  if (const auto* l = dynamic_cast<const allmin::LambdaController*>(&c)) {
+    std::vector<double> kp, kd, lambda, dlambda;
+    for (const auto& p : l->parameters()) {
+      kp.push_back(p.kp), kd.push_back(p.kd), lambda.push_back(p.lambda);
+      dlambda.push_back(p.dlambda);
+    }
+    d["kp"] = kp, d["kd"] = kd, d["lambda"] = lambda, d["dlambda"] = dlambda;
+  } else if (const auto* r = dynamic_cast<const allmin::ReflexController*>(&c)) {
+    std::vector<double> threshold, reference;
+    for (const auto& p : r->parameters()) {
+      threshold.push_back(p.threshold), reference.push_back(p.reference);
+    }
+    d["threshold"] = threshold, d["reference"] = reference;
+    d["latched"] = std::vector<bool>(r->latched().begin(), r->latched().end());
+  }
+  return d;
+}
+
+// Adds a controller, turning the C++ argument errors into ValueError.
+void add_controller(allmin::Simulation& sim, std::shared_ptr<allmin::Controller> controller) {
+  try {
+    sim.add_controller(std::move(controller));
+  } catch (const std::invalid_argument& e) {
+    throw py::value_error(e.what());
+  }
+}
+
+}  // namespace
+
+void bind_simulation(py::module_& m) {
+  using allmin::Simulation;
+  py::class_<Simulation>(
+      m, "Simulation",
+      "A running simulation of a model, stepped from Python: state y = [q | qd | "
+      "l_CE | gamma] (state_names), stimulation u per muscle (excitation), "
+      "SUNDIALS integrators (docs/simulation.md).")
+      .def(py::init([](std::shared_ptr<Model> model, const std::string& integrator, double rtol,
+                       double atol, double fixed_step, double max_step, bool muscles,
+                       bool joint_limits, std::optional<py::dict> contacts) {
+             allmin::IntegratorSettings s;
+             if (integrator == "cvode_bdf") {
+               s.kind = allmin::IntegratorKind::cvode_bdf;
+             } else if (integrator == "arkode_erk") {
+               s.kind = allmin::IntegratorKind::arkode_erk;
+             } else if (integrator == "fixed_step") {
+               s.kind = allmin::IntegratorKind::fixed_step;
+             } else {
+               throw py::value_error(
+                   "integrator must be 'cvode_bdf', 'arkode_erk' or "
+                   "'fixed_step', got '" +
+                   integrator + "'");
+             }
+             for (const auto& [name, value] : {std::pair<const char*, double>{"rtol", rtol},
+                                               {"atol", atol},
+                                               {"fixed_step", fixed_step}}) {
+               if (!(value > 0) || !std::isfinite(value)) {
+                 throw py::value_error(std::string(name) + " must be a positive number");
+               }
+             }
+             if (!(max_step >= 0)) throw py::value_error("max_step must be >= 0 (0: no limit)");
+             s.rtol = rtol;
+             s.atol = atol;
+             s.fixed_step = fixed_step;
+             s.max_step = max_step;
+             allmin::RhsOptions o;
+             o.muscles = muscles;
+             o.joint_limits = joint_limits;
+             const allmin::ContactModel c =
+                 contacts ? contacts_arg(*model, *contacts) : allmin::ContactModel{};
+             return std::make_unique<Simulation>(*model, s, o, c);
+           }),
+           py::arg("model"), py::arg("integrator") = "cvode_bdf", py::arg("rtol") = 1e-6,
+           py::arg("atol") = 1e-8, py::arg("fixed_step") = 1e-4, py::arg("max_step") = 0.0,
+           py::arg("muscles") = true, py::arg("joint_limits") = true,
+           py::arg("contacts") = py::none(), py::keep_alive<1, 2>())
+      .def(
+          "rest_state",
+          [](const Simulation& sim, std::optional<Array> q, double gamma) {
+            const Model& mod = sim.model();
+            Eigen::VectorXd qv =
+                q ? vector_arg(*q, "q", mod.nq, "nq") : Eigen::VectorXd::Zero(mod.nq);
+            if (!q && mod.root_nv() > 0) qv[3] = 1;  // identity quaternion
+            if (!(gamma >= 0 && gamma <= 1)) throw py::value_error("gamma must be in [0, 1]");
+            std::vector<allmin::EquilibriumStatus> statuses;
+            const Eigen::VectorXd y = sim.rest_state(qv, gamma, &statuses);
+            for (int i = 0; i < mod.nmuscle(); ++i) {
+              if (statuses[i] != allmin::EquilibriumStatus::ok) {
+                throw py::value_error("muscle '" + mod.muscle_names[i] +
+                                      "' has no static equilibrium here: " +
+                                      std::string(allmin::to_string(statuses[i])));
+              }
+            }
+            return to_numpy(y);
+          },
+          py::arg("q") = py::none(), py::arg("gamma") = 0.01,
+          "a state at rest at posture q (default neutral): zero velocities, every muscle at "
+          "calcium level gamma in static equilibrium; ValueError if a muscle has none")
+      .def(
+          "reset",
+          [](Simulation& sim, const Array& y0, double t0) {
+            sim.reset(t0, vector_arg(y0, "y0", sim.layout().size, "state size"));
+          },
+          py::arg("y0"), py::arg("t0") = 0.0, "start (or restart) from state y0 at time t0")
+      .def(
+          "step",
+          [](Simulation& sim, double dt) {
+            if (!(dt > 0)) throw py::value_error("dt must be positive");
+            return to_numpy(sim.step(dt));
+          },
+          py::arg("dt"), "advance by dt seconds; returns the state")
+      .def(
+          "advance_to", [](Simulation& sim, double t) { return to_numpy(sim.advance_to(t)); },
+          py::arg("t"), "advance to time t; returns the state")
+      .def(
+          "set_breakpoints",
+          [](Simulation& sim, const std::vector<double>& times) { sim.set_breakpoints(times); },
+          py::arg("times"),
+          "times [s] at which the integrator must stop rather than step across, e.g. where "
+          "you will change the excitation or where an input has a kink: the integrator then "
+          "lands on each one exactly (otherwise it may have run past a requested time, and a "
+          "change made there takes effect at its internal time). Replaces earlier ones; times "
+          "<= 0 and duplicates are ignored")
+      .def_property_readonly("time", &Simulation::time)
+      .def_property(
+          "state", [](const Simulation& sim) { return to_numpy(sim.state()); },
+          [](Simulation& sim, const Array& y) {
+            sim.reset(sim.time(), vector_arg(y, "state", sim.layout().size, "state size"));
+          },
+          "the state y; setting it restarts the integrator at the current time")
+      .def_property(
+          "excitation", [](Simulation& sim) { return to_numpy(Eigen::VectorXd(sim.excitation())); },
+          [](Simulation& sim, const Array& u) {
+            sim.excitation() = vector_arg(u, "excitation", sim.model().nmuscle(), "n_muscles");
+          },
+          "stimulation u per muscle (held constant between steps, clamped to [0, 1])")
+      .def(
+          "set_excitation",
+          [](Simulation& sim, const std::string& name, double u) {
+            if (!std::isfinite(u)) throw py::value_error("u must be finite");
+            sim.excitation()[muscle_index(sim.model(), name)] = u;
+          },
+          py::arg("name"), py::arg("u"))
+      .def(
+          "add_lambda_controller",
+          [](Simulation& sim, std::optional<std::vector<std::string>> muscles, py::object kp,
+             py::object kd, double delay, py::object lambda_, py::object dlambda, bool hybrid) {
+            const Model& mod = sim.model();
+            const std::vector<int> ids = muscle_indices(mod, muscles);
+            const auto kps = per_muscle_values(mod, ids, kp, 3.0, "kp");
+            const auto kds = per_muscle_values(mod, ids, kd, 1.0, "kd");
+            const auto lambdas = per_muscle_values(
+                mod, ids, lambda_, std::numeric_limits<double>::quiet_NaN(), "lambda_");
+            const auto dlambdas = per_muscle_values(mod, ids, dlambda, 0.0, "dlambda");
+            std::vector<allmin::LambdaParameters> params(ids.size());
+            for (size_t i = 0; i < ids.size(); ++i)
+              params[i] = {kps[i], kds[i], lambdas[i], dlambdas[i]};
+            std::shared_ptr<allmin::Controller> c;
+            try {
+              c = std::make_shared<allmin::LambdaController>(ids, params, delay, hybrid);
+            } catch (const std::invalid_argument& e) {
+              throw py::value_error(e.what());
+            }
+            add_controller(sim, c);
+          },
+          py::arg("muscles") = py::none(), py::arg("kp") = 3.0, py::arg("kd") = 1.0,
+          py::arg("delay") = 0.0, py::arg("lambda_") = py::none(), py::arg("dlambda") = 0.0,
+          py::arg("hybrid") = false,
+          "equilibrium-point (lambda) control of `muscles` (default all): u = clamp([kp (l_CE - "
+          "lambda) + kd (dl_CE - dlambda)] / l_CEopt, 0, 1) while l_CE > lambda, else 0, with "
+          "l_CE, dl_CE delayed by `delay` s; hybrid=True adds the open-loop excitation before "
+          "clamping. kp (dimensionless), kd [s], lambda_ [m] (default: the l_CE at the next "
+          "reset) and dlambda [m/s]: a number, a list per muscle or a dict by muscle name")
+      .def(
+          "add_reflex_controller",
+          [](Simulation& sim, std::optional<std::vector<std::string>> muscles, py::object threshold,
+             double delay, py::object reference) {
+            const Model& mod = sim.model();
+            const std::vector<int> ids = muscle_indices(mod, muscles);
+            const auto thresholds = per_muscle_values(mod, ids, threshold, 0.05, "threshold");
+            const auto references = per_muscle_values(
+                mod, ids, reference, std::numeric_limits<double>::quiet_NaN(), "reference");
+            std::vector<allmin::ReflexParameters> params(ids.size());
+            for (size_t i = 0; i < ids.size(); ++i) params[i] = {thresholds[i], references[i]};
+            std::shared_ptr<allmin::Controller> c;
+            try {
+              c = std::make_shared<allmin::ReflexController>(ids, params, delay);
+            } catch (const std::invalid_argument& e) {
+              throw py::value_error(e.what());
+            }
+            add_controller(sim, c);
+          },
+          py::arg("muscles") = py::none(), py::arg("threshold") = 0.05, py::arg("delay") = 0.0,
+          py::arg("reference") = py::none(),
+          "stretch reflex: u = 1 once the delayed CE strain (l_CE - reference) / reference "
+          "exceeds `threshold`, held while the strain stays >= 0; otherwise the open-loop "
+          "excitation. reference [m] defaults to the l_CE at the next reset")
+      .def(
+          "add_callback_controller",
+          [](Simulation& sim, py::function callback,
+             std::optional<std::vector<std::string>> muscles, double delay) {
+            std::shared_ptr<allmin::Controller> c;
+            try {
+              c = std::make_shared<PythonController>(muscle_indices(sim.model(), muscles), delay,
+                                                     std::move(callback));
+            } catch (const std::invalid_argument& e) {
+              throw py::value_error(e.what());
+            }
+            add_controller(sim, c);
+          },
+          py::arg("callback"), py::arg("muscles") = py::none(), py::arg("delay") = 0.0,
+          "a controller in Python: callback(t, lce, dlce, u_open) -> u, 1-D arrays over "
+          "`muscles` (default all, in the order given), lce [m] and dlce [m/s] delayed by "
+          "`delay` s, u_open the open-loop excitation. Called in every right-hand side with "
+          "the GIL held: far slower than the built-in controllers")
+      .def_property_readonly(
+          "controllers",
+          [](const Simulation& sim) {
+            py::list out;
+            for (const auto& c : sim.controllers().controllers())
+              out.append(controller_dict(sim.model(), *c));
+            return out;
+          },
+          "the controllers and their parameters (lambda filled in once started)")
+      .def_property_readonly(
+          "applied_excitation",
+          [](Simulation& sim) { return to_numpy(sim.data().muscle_excitation); },
+          "the stimulation u each muscle received at the current state: the open-loop "
+          "excitation, or its controller's command")
+      .def_property_readonly(
+          "muscle_dlce", [](Simulation& sim) { return to_numpy(sim.data().muscle_dlce); },
+          "dl_CE/dt of every muscle at the current state [m/s]")
+      .def_property_readonly("state_names",
+                             [](const Simulation& sim) {
+                               std::vector<std::string> names;
+                               for (int i = 0; i < sim.layout().size; ++i)
+                                 names.push_back(allmin::state_name(sim.model(), i));
+                               return names;
+                             })
+      .def_property_readonly(
+          "contact",
+          [](const Simulation& sim) {
+            const allmin::ContactData& c = sim.contact_data();
+            py::dict d;
+            d["force"] = vec3_rows(c.force);
+            d["normal_force"] = py::array_t<double>(static_cast<py::ssize_t>(c.normal_force.size()),
+                                                    c.normal_force.data());
+            d["penetration"] = py::array_t<double>(static_cast<py::ssize_t>(c.penetration.size()),
+                                                   c.penetration.data());
+            std::vector<bool> sliding(c.sliding.begin(), c.sliding.end());
+            d["sliding"] = sliding;
+            return d;
+          },
+          "per contact pair at the current state: world force on the body (n, 3) [N], normal "
+          "force [N], penetration [m], sliding (the friction mode, switched at located events)")
+      .def_property_readonly("stats", [](const Simulation& sim) {
+        const allmin::IntegratorStats st = sim.stats();
+        py::dict d;
+        d["steps"] = st.steps;
+        d["rhs_evaluations"] = st.rhs_evaluations;
+        d["jacobian_evaluations"] = st.jacobian_evaluations;
+        d["error_test_failures"] = st.error_test_failures;
+        d["nonlinear_failures"] = st.nonlinear_failures;
+        d["events"] = st.events;
+        return d;
+      });
+}

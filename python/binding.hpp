@@ -1,0 +1,66 @@
+// Internal header of the Python binding (pybind11), split per C++ area as Pinocchio's
+// expose-*.cpp: module.cpp calls one bind_<area>(m) per file. Names mirror the C++ Model and
+// the model file: a body, joint, DoF or muscle is called the same everywhere, and lists come in
+// model order. The helpers below turn numpy arguments into Eigen vectors (with clear errors)
+// and results into numpy arrays (numpy_helpers.cpp).
+#pragma once
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+
+#include <Eigen/Core>
+#include <initializer_list>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "contact/contact.hpp"
+#include "model/model.hpp"
+
+// One per file; module.cpp calls them in this order (Model first: the others extend it).
+void bind_model(pybind11::module_& m);
+void bind_muscles(pybind11::module_& m);
+void bind_simulation(pybind11::module_& m);
+void bind_scenario(pybind11::module_& m);
+// bind_results(m) (python/bind_results.cpp) comes from the scenario work; it goes here too.
+
+namespace allmin::python {
+
+namespace py = pybind11;
+
+using ModelClass = py::class_<Model, std::shared_ptr<Model>>;
+using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+py::array_t<double> vec3_rows(const std::vector<Vec3>& rows);
+py::array_t<double> mat3_stack(const std::vector<Mat3>& mats);
+py::array_t<double> to_numpy(const Eigen::VectorXd& v);
+py::array_t<double> to_numpy(const Eigen::MatrixXd& m);
+
+// The id of the named muscle, or a KeyError.
+int muscle_index(const Model& m, const std::string& name);
+
+// A 1-D float array of the given length with finite entries, or a ValueError naming it.
+Eigen::VectorXd vector_arg(const Array& a, const char* name, int size, const char* size_name);
+
+// An argument that is a scalar (broadcast) or a 1-D array.
+struct Broadcast {
+  const char* name;
+  const Array& array;
+  double operator[](py::ssize_t i) const {
+    return array.ndim() == 0 ? array.data()[0] : array.data()[i];
+  }
+};
+
+// The common length n of arguments that are scalars or 1-D arrays: every 1-D argument must have
+// n entries (`required` entries, named `size_name`, if required >= 0; else the same length as the
+// other 1-D arguments, 1 if all are scalars). Every entry must be finite. ValueError otherwise.
+py::ssize_t broadcast_length(std::initializer_list<Broadcast> args, py::ssize_t required = -1,
+                             const char* size_name = nullptr);
+
+// Activities must lie in [0, 1] (the range of eq. 4).
+void check_activity(const Broadcast& a, py::ssize_t n);
+
+// Contacts from a Python dict (bind_scenario.cpp), for Simulation(contacts=...).
+ContactModel contacts_arg(const Model& model, const py::dict& spec);
+
+}  // namespace allmin::python
