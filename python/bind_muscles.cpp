@@ -19,7 +19,7 @@ using namespace allmin::python;
 
 namespace {
 
-py::dict muscle_parameters(const Model& m, const std::string& name) {
+py::dict muscle_parameters(const ModelHandle& m, const std::string& name) {
   const allmin::MuscleParameters& p = m.muscle_params[muscle_index(m, name)];
   py::dict d;
   d["F_max"] = p.F_max;
@@ -57,8 +57,8 @@ std::string_view to_string(allmin::MtuBranch branch) {
 }
 
 // Haeufle et al. 2014 MTU of the named muscle, elementwise over broadcast arguments.
-py::dict mtu_eval(const Model& s, const std::string& name, const Array& l_ce, const Array& l_mtu,
-                  const Array& dl_mtu, const Array& a) {
+py::dict mtu_eval(const ModelHandle& s, const std::string& name, const Array& l_ce,
+                  const Array& l_mtu, const Array& dl_mtu, const Array& a) {
   const allmin::MtuConstants& c = s.muscle_constants[muscle_index(s, name)];
   const Broadcast b_lce{"l_ce", l_ce}, b_lmtu{"l_mtu", l_mtu}, b_dlmtu{"dl_mtu", dl_mtu},
       b_a{"a", a};
@@ -95,7 +95,7 @@ py::dict mtu_eval(const Model& s, const std::string& name, const Array& l_ce, co
 }
 
 // Kinematics and the path stage at posture q: world path points, L and dL/dq in d.
-void compute_paths(const Model& s, allmin::Data& d, const Array& q) {
+void compute_paths(const ModelHandle& s, allmin::Data& d, const Array& q) {
   allmin::kinematics_position(s, d, vector_arg(q, "q", s.nq, "nq"));
   allmin::muscle_paths(s, d);
 }
@@ -109,7 +109,7 @@ void bind_muscles(py::module_& m) {
            "All Haeufle 2014 parameters of the named muscle (after overrides)")
       .def(
           "muscle_spans",
-          [](const Model& s, const std::string& name) {
+          [](const ModelHandle& s, const std::string& name) {
             const int i = muscle_index(s, name);
             std::vector<std::string> dofs;
             for (int k = 0; k < s.muscle_spannum[i]; ++k)
@@ -118,8 +118,8 @@ void bind_muscles(py::module_& m) {
           },
           py::arg("name"), "Names of the DoFs the muscle spans")
       .def_property_readonly(
-          "muscle_dofs",
-          [](const Model& s) {
+          "muscle_dof",
+          [](const ModelHandle& s) {
             std::vector<std::vector<std::string>> dofs(s.nmuscle());
             for (int i = 0; i < s.nmuscle(); ++i)
               for (int k = 0; k < s.muscle_dofnum[i]; ++k)
@@ -131,44 +131,44 @@ void bind_muscles(py::module_& m) {
           "universal joint's other axis).")
       .def_property_readonly(
           "muscle_rest_lengths",
-          [](const Model& s) {
+          [](const ModelHandle& s) {
             py::array_t<double> out(s.nmuscle());
             for (int i = 0; i < s.nmuscle(); ++i)
               out.mutable_data()[i] = s.muscle_params[i].l_CEopt + s.muscle_params[i].l_SEE0;
             return out;
           },
-          "(n_muscles,) l_CEopt + l_SEE0 of each muscle, m")
+          "(nmuscle,) l_CEopt + l_SEE0 of each muscle, m")
       .def(
           "muscle_lengths",
-          [](const Model& s, const Array& q) {
-            allmin::Data d(s);
+          [](ModelHandle& s, const Array& q) {
+            allmin::Data& d = s.data;
             compute_paths(s, d, q);
             return to_numpy(d.muscle_length);
           },
-          py::arg("q"), "(n_muscles,) MTU lengths L at posture q, m")
+          py::arg("q"), "(nmuscle,) MTU lengths L at posture q, m")
       .def(
           "moment_arms",
-          [](const Model& s, const Array& q) {
-            allmin::Data d(s);
+          [](ModelHandle& s, const Array& q) {
+            allmin::Data& d = s.data;
             compute_paths(s, d, q);
             return to_numpy(Eigen::MatrixXd(d.muscle_moment_arm));
           },
           py::arg("q"),
-          "(n_muscles, nv) dL/dq at posture q, m/rad (analytic). dL/dq > 0: the muscle lengthens "
+          "(nmuscle, nv) dL/dq at posture q, m/rad (analytic). dL/dq > 0: the muscle lengthens "
           "as q grows, so its tension F drives q negative (generalized force -dL/dq F).")
       .def(
           "muscle_velocities",
-          [](const Model& s, const Array& q, const Array& qd) {
-            allmin::Data d(s);
+          [](ModelHandle& s, const Array& q, const Array& qd) {
+            allmin::Data& d = s.data;
             compute_paths(s, d, q);
             allmin::muscle_velocities(s, d, vector_arg(qd, "qd", s.nv, "nv"));
             return to_numpy(d.muscle_velocity);
           },
-          py::arg("q"), py::arg("qd"), "(n_muscles,) MTU velocities dL/dt = (dL/dq) qd, m/s")
+          py::arg("q"), py::arg("qd"), "(nmuscle,) MTU velocities dL/dt = (dL/dq) qd, m/s")
       .def(
           "path_points",
-          [](const Model& s, const Array& q) {
-            allmin::Data d(s);
+          [](ModelHandle& s, const Array& q) {
+            allmin::Data& d = s.data;
             compute_paths(s, d, q);
             allmin::muscle_path_points(s, d);
             py::list out;
@@ -186,23 +186,23 @@ void bind_muscles(py::module_& m) {
           "ellipses that deflect the path), m")
       .def(
           "muscle_generalized_forces",
-          [](const Model& s, const Array& q, const Array& f_mtu) {
-            allmin::Data d(s);
+          [](ModelHandle& s, const Array& q, const Array& f_mtu) {
+            allmin::Data& d = s.data;
             compute_paths(s, d, q);
-            d.muscle_force = vector_arg(f_mtu, "f_mtu", s.nmuscle(), "n_muscles");
+            d.muscle_force = vector_arg(f_mtu, "f_mtu", s.nmuscle(), "nmuscle");
             allmin::muscle_generalized_forces(s, d);
             return to_numpy(d.muscle_generalized_force);
           },
           py::arg("q"), py::arg("f_mtu"),
           "(nv,) generalized muscle forces -(dL/dq)^T F_MTU at posture q for MTU forces f_mtu "
-          "(n_muscles,) in N")
+          "(nmuscle,) in N")
       .def(
           "equilibrium_lce",
-          [](const Model& s, const Array& q, const Array& a, bool return_status) -> py::object {
-            allmin::Data d(s);
+          [](ModelHandle& s, const Array& q, const Array& a, bool return_status) -> py::object {
+            allmin::Data& d = s.data;
             compute_paths(s, d, q);
             const Broadcast b_a{"a", a};
-            broadcast_length({b_a}, s.nmuscle(), "n_muscles");
+            broadcast_length({b_a}, s.nmuscle(), "nmuscle");
             check_activity(b_a, s.nmuscle());
             py::array_t<double> l_ce(s.nmuscle());
             std::vector<std::string> status;
@@ -216,28 +216,28 @@ void bind_muscles(py::module_& m) {
             return l_ce;
           },
           py::arg("q"), py::arg("a"), py::arg("return_status") = false,
-          "(n_muscles,) CE lengths in static equilibrium (dl_MTU = dl_CE = 0: F_CE + F_PEE = "
-          "F_SEE) at the MTU lengths of posture q, for activity a (scalar or (n_muscles,), in "
+          "(nmuscle,) CE lengths in static equilibrium (dl_MTU = dl_CE = 0: F_CE + F_PEE = "
+          "F_SEE) at the MTU lengths of posture q, for activity a (scalar or (nmuscle,), in "
           "[0, 1]), m. With return_status=True, (l_ce, statuses) with each status 'ok', "
           "'tendon_slack' or 'no_equilibrium' (then l_ce is the shortest CE length searched).")
       .def(
           "activation_rhs",
-          [](const Model& s, const Array& u, const Array& gamma) {
+          [](const ModelHandle& s, const Array& u, const Array& gamma) {
             const Broadcast b_u{"u", u}, b_gamma{"gamma", gamma};
-            broadcast_length({b_u, b_gamma}, s.nmuscle(), "n_muscles");
+            broadcast_length({b_u, b_gamma}, s.nmuscle(), "nmuscle");
             py::array_t<double> out(s.nmuscle());
             for (int i = 0; i < s.nmuscle(); ++i)
               out.mutable_data()[i] = allmin::calcium_rate(s.activation, b_u[i], b_gamma[i]);
             return out;
           },
           py::arg("u"), py::arg("gamma"),
-          "(n_muscles,) d gamma/dt = M_H (clamp(u, 0, 1) - gamma) (seed eq. 3), 1/s; u and "
-          "gamma scalars or (n_muscles,)")
+          "(nmuscle,) d gamma/dt = M_H (clamp(u, 0, 1) - gamma) (seed eq. 3), 1/s; u and "
+          "gamma scalars or (nmuscle,)")
       .def(
           "activity",
-          [](const Model& s, const Array& gamma, const Array& l_ce) {
+          [](const ModelHandle& s, const Array& gamma, const Array& l_ce) {
             const Broadcast b_gamma{"gamma", gamma}, b_lce{"l_ce", l_ce};
-            broadcast_length({b_gamma, b_lce}, s.nmuscle(), "n_muscles");
+            broadcast_length({b_gamma, b_lce}, s.nmuscle(), "nmuscle");
             py::array_t<double> out(s.nmuscle());
             for (int i = 0; i < s.nmuscle(); ++i)
               out.mutable_data()[i] =
@@ -245,9 +245,9 @@ void bind_muscles(py::module_& m) {
             return out;
           },
           py::arg("gamma"), py::arg("l_ce"),
-          "(n_muscles,) activity a = (a0 + w) / (1 + w), w = (gamma rho(l_CE))^nu (seed eq. 4); "
-          "gamma and l_ce (m) scalars or (n_muscles,)")
-      .def_property_readonly("activation_parameters", [](const Model& s) {
+          "(nmuscle,) activity a = (a0 + w) / (1 + w), w = (gamma rho(l_CE))^nu (seed eq. 4); "
+          "gamma and l_ce (m) scalars or (nmuscle,)")
+      .def_property_readonly("activation", [](const ModelHandle& s) {
         py::dict d;
         d["rho_model"] = std::string(to_string(s.activation.rho_model));
         d["M_H"] = s.activation.M_H;
@@ -261,7 +261,7 @@ void bind_muscles(py::module_& m) {
 
   m.def(
       "mtu_equilibrium",
-      [](const Model& s, const std::string& name, const Array& l_mtu, const Array& a) {
+      [](const ModelHandle& s, const std::string& name, const Array& l_mtu, const Array& a) {
         const allmin::MtuConstants& c = s.muscle_constants[muscle_index(s, name)];
         const Broadcast b_lmtu{"l_mtu", l_mtu}, b_a{"a", a};
         const py::ssize_t n = broadcast_length({b_lmtu, b_a});

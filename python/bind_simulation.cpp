@@ -144,8 +144,8 @@ void bind_simulation(py::module_& m) {
       "A running simulation of a model, stepped from Python: state y = [q | qd | "
       "l_CE | gamma] (state_names), stimulation u per muscle (excitation), "
       "SUNDIALS integrators (docs/simulation.md).")
-      .def(py::init([](std::shared_ptr<Model> model, const std::string& integrator, double rtol,
-                       double atol, double fixed_step, double max_step, bool muscles,
+      .def(py::init([](std::shared_ptr<ModelHandle> model, const std::string& integrator,
+                       double rtol, double atol, double fixed_step, double max_step, bool muscles,
                        bool joint_limits, std::optional<py::dict> contacts) {
              allmin::IntegratorSettings s;
              if (integrator == "cvode_bdf") {
@@ -240,7 +240,7 @@ void bind_simulation(py::module_& m) {
       .def_property(
           "excitation", [](Simulation& sim) { return to_numpy(Eigen::VectorXd(sim.excitation())); },
           [](Simulation& sim, const Array& u) {
-            sim.excitation() = vector_arg(u, "excitation", sim.model().nmuscle(), "n_muscles");
+            sim.excitation() = vector_arg(u, "excitation", sim.model().nmuscle(), "nmuscle");
           },
           "stimulation u per muscle (held constant between steps, clamped to [0, 1])")
       .def(
@@ -332,6 +332,11 @@ void bind_simulation(py::module_& m) {
           },
           "the controllers and their parameters (lambda filled in once started)")
       .def_property_readonly(
+          "data", [](Simulation& sim) -> allmin::Data& { return sim.data(); },
+          py::return_value_policy::reference_internal,
+          "the simulation's workspace (allmin.Data, numpy views) at the current state: every "
+          "stage's results, as the right-hand side left them")
+      .def_property_readonly(
           "applied_excitation",
           [](Simulation& sim) { return to_numpy(sim.data().muscle_excitation); },
           "the stimulation u each muscle received at the current state: the open-loop "
@@ -347,7 +352,7 @@ void bind_simulation(py::module_& m) {
                                return names;
                              })
       .def_property_readonly(
-          "contact",
+          "contact_data",
           [](const Simulation& sim) {
             const allmin::ContactData& c = sim.contact_data();
             py::dict d;

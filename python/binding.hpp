@@ -12,13 +12,16 @@
 #include <initializer_list>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "contact/contact.hpp"
+#include "model/data.hpp"
 #include "model/model.hpp"
 
 // One per file; module.cpp calls them in this order (Model first: the others extend it).
 void bind_model(pybind11::module_& m);
+void bind_data(pybind11::module_& m);
 void bind_muscles(pybind11::module_& m);
 void bind_simulation(pybind11::module_& m);
 void bind_scenario(pybind11::module_& m);
@@ -28,7 +31,15 @@ namespace allmin::python {
 
 namespace py = pybind11;
 
-using ModelClass = py::class_<Model, std::shared_ptr<Model>>;
+// A Model as Python holds it: the immutable model and the one workspace its methods compute in
+// (Model.data), reused from call to call instead of a Data sized afresh in each (Pinocchio's
+// model/data pair). Each call overwrites it; the methods return copies of their results.
+struct ModelHandle : Model {
+  explicit ModelHandle(Model model) : Model(std::move(model)), data(*this) {}
+  Data data;
+};
+
+using ModelClass = py::class_<ModelHandle, std::shared_ptr<ModelHandle>>;
 using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
 
 py::array_t<double> vec3_rows(const std::vector<Vec3>& rows);

@@ -35,7 +35,7 @@ PYBIND11_MODULE(_allmin, m) {
 
   m.def(
       "validate",
-      [](const Model& model, bool curves) {
+      [](const allmin::python::ModelHandle& model, bool curves) {
         const allmin::validation::Report report = allmin::validation::validate(model, curves);
         return py::module_::import("json").attr("loads")(
             allmin::validation::report_json(report, model.source_file, curves).dump());
@@ -57,6 +57,7 @@ PYBIND11_MODULE(_allmin, m) {
   });
 
   bind_model(m);
+  bind_data(m);
   bind_muscles(m);
   bind_simulation(m);
   bind_scenario(m);

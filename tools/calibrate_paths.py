@@ -152,8 +152,8 @@ class Muscle:
         parent = model.body_names.index(design["via1"]["body"])
         child = model.body_names.index(design["via2"]["body"])
         self.centre = rotations[parent].T @ (positions[child] - positions[parent])
-        self.axis = np.array(model.dof_axes[self.dof], float)
-        joint_dofs = [d for d, j in enumerate(model.dof_joints) if j == model.dof_joints[self.dof]]
+        self.axis = np.array(model.dof_axis[self.dof], float)
+        joint_dofs = [d for d, j in enumerate(model.dof_joint) if j == model.dof_joint[self.dof]]
         # The first DoF of a universal joint turns the second's axis with it: a shape rotation
         # of the child point would then depend on the other DoF, one of the parent point does not.
         self.rotate_parent = len(joint_dofs) == 2 and joint_dofs[0] == self.dof
@@ -270,12 +270,12 @@ def calibrated_points(muscle, P, C, s, c):
 
 
 def full_range(model, dof):
-    lo, hi = (math.degrees(v) for v in model.dof_ranges[dof])
+    lo, hi = (math.degrees(v) for v in (model.dof_range_lower[dof], model.dof_range_upper[dof]))
     return np.linspace(lo, hi, RANGE_SAMPLES)
 
 
 def mid_range(model, dof):
-    lo, hi = (math.degrees(v) for v in model.dof_ranges[dof])
+    lo, hi = (math.degrees(v) for v in (model.dof_range_lower[dof], model.dof_range_upper[dof]))
     margin = 0.5 * (1 - MID_RANGE) * (hi - lo)
     return np.linspace(lo + margin, hi - margin, RANGE_SAMPLES)
 
@@ -331,7 +331,7 @@ def shape_error(model, m, table, target, P, C, curve_degs, curve_ref):
 def fit_shape(model, m, table, target, curve, anatomical_sign):
     """(rho, phi, error, design error) minimising shape_error on a grid, then on a finer one
     around the best point. curve: validate's strength curve (x = anatomical_sign * q, deg)."""
-    lo, hi = (math.degrees(v) for v in model.dof_ranges[m.dof])
+    lo, hi = (math.degrees(v) for v in (model.dof_range_lower[m.dof], model.dof_range_upper[m.dof]))
     peak = max(r for r in curve["reference"] if r is not None)
     degs, refs = [], []
     for x, ref in zip(curve["x"], curve["reference"]):
@@ -379,7 +379,7 @@ def run(model_path, design_path, verbose=True, fit_shapes=True):
         dof = base.dof_names.index(check["dof"])
         arms = base.moment_arms(base.neutral_q())[:, dof]
         for i, name in enumerate(base.muscle_names):
-            if base.muscle_types[i] == check["muscle_type"] and arms[i] != 0:
+            if base.muscle_type[i] == check["muscle_type"] and arms[i] != 0:
                 muscles.append(Muscle(base, design[name], name, check))
 
     targets = {m.name: m.check["reference"] for m in muscles}
@@ -391,7 +391,7 @@ def run(model_path, design_path, verbose=True, fit_shapes=True):
             shapes[m.name] = (1.0, 0.0, None, None)
             continue
         # validate's x is the anatomical angle sign * q, sampled from the range's lower end.
-        lo, hi = (math.degrees(v) for v in base.dof_ranges[m.dof])
+        lo, hi = (math.degrees(v) for v in (base.dof_range_lower[m.dof], base.dof_range_upper[m.dof]))
         sign = round(curve["x"][0] / lo) if lo != 0 else round(curve["x"][-1] / hi)
         shapes[m.name] = fit_shape(base, m, tables[m.name], targets[m.name], curve, sign)
         if verbose:

@@ -53,7 +53,7 @@ def load_check_paths():
 
 
 def targets_for(check, model, i):
-    return check.MOMENT_ARM_TARGETS[model.muscle_types[i]]
+    return check.MOMENT_ARM_TARGETS[model.muscle_type[i]]
 
 
 def table(model, check):

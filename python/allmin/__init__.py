@@ -2,7 +2,7 @@
 
     >>> import allmin
     >>> model = allmin.Model.load()          # the bundled allmin model
-    >>> model.n_dofs, model.dof_names[:2]
+    >>> model.ndof, model.dof_names[:2]
 
 Muscles: ``model.muscle_lengths(q)``, ``model.moment_arms(q)`` (dL/dq, m/rad; dL/dq > 0 means
 the muscle lengthens as q grows, and its generalized force is -dL/dq F),

@@ -277,7 +277,7 @@ def joint_angle_figures(plt, results, model):
     """{stem: figure} of the joint angles per region, and the free root's motion."""
     figures = {}
     t = results.time
-    dof_joints = model.dof_joints
+    dof_joints = model.dof_joint
     for stem, title, joints in joint_regions(model):
         panels = []
         for joint in joints:
@@ -325,7 +325,7 @@ def muscle_figures(plt, results, model, prefix, what, stem, ylabel):
     """{stem_<region>: figure} of one per-muscle quantity, one panel per joint."""
     figures = {}
     t = results.time
-    joint_of_dof = dict(zip(model.dof_names, model.dof_joints))
+    joint_of_dof = dict(zip(model.dof_names, model.dof_joint))
     by_joint = {}
     for m in model.muscle_names:
         if prefix + m not in results.index:
@@ -460,7 +460,7 @@ class MomentArms:
                         for m in model.muscle_names]
 
     def grid(self, dof):
-        lo, hi = self.model.dof_ranges[dof]
+        lo, hi = self.model.dof_range_lower[dof], self.model.dof_range_upper[dof]
         return np.linspace(lo, hi, N_SAMPLES) if hi > lo else np.array([lo])
 
     def sweep(self, dof):
@@ -479,7 +479,7 @@ def moment_arm_regions(model):
     spanned = {model.muscle_spans(m)[0] for m in model.muscle_names if model.muscle_spans(m)}
     regions = []
     for stem, title, joints in joint_regions(model):
-        dofs = [d for d, j in zip(model.dof_names, model.dof_joints)
+        dofs = [d for d, j in zip(model.dof_names, model.dof_joint)
                 if j in joints and d in spanned]
         if dofs:
             regions.append((stem, title, dofs))

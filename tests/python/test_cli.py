@@ -49,7 +49,7 @@ def test_info_json_agrees_with_python(cli):
     assert [d["name"] for d in info["dofs"]] == m.dof_names
     assert [x["name"] for x in info["muscles"]] == m.muscle_names
     assert info["total_mass"] == pytest.approx(m.total_mass, rel=1e-12)
-    for d, (lo, hi) in zip(info["dofs"], m.dof_ranges):
+    for d, lo, hi in zip(info["dofs"], m.dof_range_lower, m.dof_range_upper):
         assert d["range_deg"][0] == pytest.approx(lo * 180 / 3.141592653589793)
         assert d["range_deg"][1] == pytest.approx(hi * 180 / 3.141592653589793)
 

@@ -169,11 +169,11 @@ def test_opensim_states_file_matches_the_csv(cli, tmp_path, model):
     header = dict(line.split("=", 1) for line in lines[1:end])
     assert lines[0] == "states" and header["version"] == "1" and header["inDegrees"] == "no"
     columns = lines[end + 1].split("\t")
-    assert int(header["nColumns"]) == len(columns) == 1 + 2 * model.nv + 2 * model.n_muscles
+    assert int(header["nColumns"]) == len(columns) == 1 + 2 * model.nv + 2 * model.nmuscle
     rows = [[float(x) for x in line.split("\t")] for line in lines[end + 2:]]
     assert int(header["nRows"]) == len(rows) == 51
     assert all(len(r) == len(columns) for r in rows)
-    joints = model.dof_joints
+    joints = model.dof_joint
     assert columns[1] == f"/jointset/{joints[0]}/{model.dof_names[0]}/value"
     assert columns[-1] == f"/forceset/{model.muscle_names[-1]}/fiber_length"
     with open(out / "results.csv") as f:

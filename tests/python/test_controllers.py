@@ -23,7 +23,7 @@ def released_forearm(model, sim):
 
 
 def record(model, sim, duration=0.3, dt=0.01):
-    sim.excitation = np.full(model.n_muscles, 0.01)
+    sim.excitation = np.full(model.nmuscle, 0.01)
     sim.reset(released_forearm(model, sim))
     states, u = [sim.state], [sim.applied_excitation]
     for _ in range(round(duration / dt)):
@@ -122,7 +122,7 @@ def test_scenario_with_controllers_writes_u_columns(cli, tmp_path, model):
     with open(tmp_path / "out" / "results.csv") as f:
         rows = list(csv.reader(f))
     header = rows[0]
-    assert header[-2 - model.n_muscles:-2] == ["u/" + m for m in model.muscle_names]
+    assert header[-2 - model.nmuscle:-2] == ["u/" + m for m in model.muscle_names]
     first = [float(x) for x in rows[1]]
     # At t = 0 the hybrid muscles are at lambda: u = the open loop; others their stimulation.
     assert first[header.index("u/EF_r")] == pytest.approx(0.2)

@@ -12,7 +12,7 @@ def model():
 
 
 def random_state(model, rng):
-    lo, hi = model.dof_ranges.T
+    lo, hi = model.dof_range_lower, model.dof_range_upper
     q = lo + rng.random(model.nv) * (hi - lo)
     qd = rng.uniform(-2, 2, model.nv)
     return q, qd
@@ -53,7 +53,7 @@ def test_body_poses_energy_and_centre_of_mass(model):
 def test_joint_limit_forces_sign(model):
     q = np.zeros(20)
     knee = model.dof_names.index("knee_r_flex_ext")
-    q[knee] = model.dof_ranges[knee, 1] + 0.1  # 0.1 rad past full flexion
+    q[knee] = model.dof_range_upper[knee] + 0.1  # 0.1 rad past full flexion
     f = model.joint_limit_forces(q, np.zeros(20))
     assert f[knee] == pytest.approx(-100 * 0.1)
 

@@ -9,23 +9,25 @@ import allmin
 
 def test_load_two_link_arm(data):
     m = allmin.Model.load(str(data / "good" / "two_link_arm.yaml"))
-    assert (m.n_bodies, m.n_joints, m.n_dofs, m.n_muscles) == (3, 2, 3, 2)
+    assert (m.nbody, m.njoint, m.ndof, m.nmuscle) == (3, 2, 3, 2)
     assert m.body_names == ["torso", "upper_arm", "forearm"]
     assert m.dof_names == ["shoulder_abd_add", "shoulder_flex_ext", "elbow_flex_ext"]
     assert m.muscle_names == ["flexor", "extensor"]
-    assert m.body_parents == [None, "torso", "upper_arm"]
+    assert m.body_parent == [None, "torso", "upper_arm"]
     assert m.total_mass == pytest.approx(33.5)
-    ranges = m.dof_ranges
-    assert ranges.shape == (3, 2)
-    assert ranges[2] == pytest.approx([math.radians(-120), math.radians(10)])
-    assert m.body_coms.shape == (3, 3)
-    assert m.body_inertias.shape == (3, 3, 3)
-    np.testing.assert_allclose(m.body_coms[1], [0, 0, -0.15])
+    assert m.dof_range_lower.shape == m.dof_range_upper.shape == (3,)
+    assert m.dof_range_lower[2] == pytest.approx(math.radians(-120))
+    assert m.dof_range_upper[2] == pytest.approx(math.radians(10))
+    assert m.body_com.shape == (3, 3)
+    assert m.body_inertia.shape == (3, 3, 3)
+    np.testing.assert_allclose(m.body_com[1], [0, 0, -0.15])
     assert m.muscle_parameters("extensor")["dW_des"] == 0.35
     assert m.muscle_parameters("flexor")["dW_des"] == 0.45
     assert m.muscle_spans("flexor") == ["elbow_flex_ext"]
-    assert m.dof_limit_laws[2] == {"name": "soft", "k": 15.0, "d": 1.0, "lower": 0.0, "upper": 0.0}
-    assert m.activation_parameters["M_H"] == 11.3
+    assert m.dof_limit_law[2] == "soft"
+    assert (m.dof_limit_k[2], m.dof_limit_d[2]) == (15.0, 1.0)
+    assert (m.dof_limit_lower[2], m.dof_limit_upper[2]) == (0.0, 0.0)
+    assert m.activation["M_H"] == 11.3
     with pytest.raises(KeyError):
         m.muscle_parameters("nonexistent")
 
@@ -49,6 +51,6 @@ def test_missing_file():
 def test_bundled_model_default_path():
     m = allmin.Model.load()
     assert m.source_file == allmin.bundled_model_path()
-    assert (m.n_bodies, m.n_joints, m.n_dofs, m.n_muscles) == (15, 14, 20, 36)
+    assert (m.nbody, m.njoint, m.ndof, m.nmuscle) == (15, 14, 20, 36)
     assert 75 <= m.total_mass <= 80
     assert len(m.dof_names) == len(set(m.dof_names)) == 20

@@ -38,12 +38,12 @@ def reference(model, checker):
 
 def random_postures(model, n, seed):
     rng = np.random.default_rng(seed)
-    lo, hi = model.dof_ranges.T
+    lo, hi = model.dof_range_lower, model.dof_range_upper
     return [lo + rng.random(model.nv) * (hi - lo) for _ in range(n)]
 
 
 def test_names_and_shapes(model, reference):
-    n, nv = model.n_muscles, model.nv
+    n, nv = model.nmuscle, model.nv
     assert (n, nv) == (36, 20)
     # The reference implementation indexes DoFs and muscles in model-file order, as we do.
     assert [d["name"] for d in reference.dofs] == model.dof_names
@@ -66,16 +66,16 @@ def test_names_and_shapes(model, reference):
         p = model.muscle_parameters(name)
         assert rest[i] == p["l_CEopt"] + p["l_SEE0"]
         spans = model.muscle_spans(name)
-        assert set(spans) <= set(model.muscle_dofs[i])
+        assert set(spans) <= set(model.muscle_dof[i])
         # Every DoF of the crossed joint, e.g. both DoFs of a universal joint.
-        joints = {model.dof_joints[model.dof_names.index(d)] for d in spans}
-        expected = [d for d, j in zip(model.dof_names, model.dof_joints) if j in joints]
-        assert model.muscle_dofs[i] == expected
+        joints = {model.dof_joint[model.dof_names.index(d)] for d in spans}
+        expected = [d for d, j in zip(model.dof_names, model.dof_joint) if j in joints]
+        assert model.muscle_dof[i] == expected
     ef = model.muscle_names.index("EF_r")
-    assert model.muscle_dofs[ef] == ["elbow_r_flex_ext"]
+    assert model.muscle_dof[ef] == ["elbow_r_flex_ext"]
     hip = model.muscle_names.index("HF_r")
-    assert model.muscle_dofs[hip] == ["hip_r_flex_ext", "hip_r_abd_add"]
-    assert model.dof_joints[model.dof_names.index("knee_r_flex_ext")] == "knee_r"
+    assert model.muscle_dof[hip] == ["hip_r_flex_ext", "hip_r_abd_add"]
+    assert model.dof_joint[model.dof_names.index("knee_r_flex_ext")] == "knee_r"
 
 
 def test_dof_joints_of_a_free_root(tmp_path):
@@ -87,8 +87,8 @@ def test_dof_joints_of_a_free_root(tmp_path):
     fixed = allmin.Model.load()
     assert free.nv == fixed.nv + 6 and free.nq == fixed.nq + 7
     # The six root DoFs belong to no joint (dof_joint is -1 there): None, not joint_names[-1].
-    assert free.dof_joints[:6] == [None] * 6
-    assert free.dof_joints[6:] == fixed.dof_joints
+    assert free.dof_joint[:6] == [None] * 6
+    assert free.dof_joint[6:] == fixed.dof_joint
     # The root's pose moves the body rigidly: same lengths, no moment arm about the root DoFs.
     q = free.neutral_q()
     q[7:] = random_postures(fixed, 1, 5)[0]
@@ -118,7 +118,7 @@ def test_lengths_and_path_points_match_independent_kinematics(model, reference):
 
 def test_moment_arms_match_finite_differences(model, reference):
     """dL/dq equals central differences of our own muscle_lengths in every DoF, and of the
-    independent lengths in the spanned DoF; it is exactly zero off muscle_dofs."""
+    independent lengths in the spanned DoF; it is exactly zero off muscle_dof."""
     h = 1e-6
     for q in random_postures(model, 5, seed=7):
         R = model.moment_arms(q)
@@ -132,7 +132,7 @@ def test_moment_arms_match_finite_differences(model, reference):
             d = model.dof_names.index(model.muscle_spans(m["name"])[0])
             assert abs(R[i, d] - reference.moment_arm(m, q, d)) <= 1e-7, m["name"]
             off = [k for k, name in enumerate(model.dof_names)
-                   if name not in model.muscle_dofs[i]]
+                   if name not in model.muscle_dof[i]]
             assert np.all(R[i, off] == 0)
 
 
@@ -141,7 +141,7 @@ def test_moment_arm_signs_follow_the_muscle_names(model, checker):
     neutral each muscle's dL/dq has the sign opposite to its named direction of motion."""
     R = model.moment_arms(model.neutral_q())
     for i, name in enumerate(model.muscle_names):
-        dof_pattern, motion = checker.MUSCLE_TYPES[model.muscle_types[i]]
+        dof_pattern, motion = checker.MUSCLE_TYPES[model.muscle_type[i]]
         side = name[-1] if name[-2:] in ("_r", "_l") else None
         d = model.dof_names.index(dof_pattern.format(s=side))
         assert np.sign(R[i, d]) == -motion, name
@@ -167,11 +167,11 @@ def test_velocities_and_generalized_forces(model):
         h = 1e-6
         fd = (model.muscle_lengths(q + h * qd) - model.muscle_lengths(q - h * qd)) / (2 * h)
         np.testing.assert_allclose(v, fd, rtol=0, atol=1e-7)
-        F = rng.uniform(0, 5000, model.n_muscles)
+        F = rng.uniform(0, 5000, model.nmuscle)
         tau = model.muscle_generalized_forces(q, F)
         np.testing.assert_allclose(tau, -R.T @ F, rtol=1e-13, atol=1e-10)
     # A single elbow flexor under tension drives the elbow into flexion (q < 0).
-    F = np.zeros(model.n_muscles)
+    F = np.zeros(model.nmuscle)
     F[model.muscle_names.index("EF_r")] = 1000
     tau = model.muscle_generalized_forces(model.neutral_q(), F)
     elbow = model.dof_names.index("elbow_r_flex_ext")
@@ -182,11 +182,11 @@ def test_velocities_and_generalized_forces(model):
 def test_equilibrium_has_no_ce_velocity(model, a):
     q = random_postures(model, 1, seed=13)[0]
     if a == "per-muscle":
-        a = np.linspace(0.05, 1, model.n_muscles)
-    a_each = np.broadcast_to(a, (model.n_muscles,))
+        a = np.linspace(0.05, 1, model.nmuscle)
+    a_each = np.broadcast_to(a, (model.nmuscle,))
     l_ce, status = model.equilibrium_lce(q, a, return_status=True)
     np.testing.assert_array_equal(model.equilibrium_lce(q, a), l_ce)
-    assert status == ["ok"] * model.n_muscles
+    assert status == ["ok"] * model.nmuscle
     L = model.muscle_lengths(q)
     l_see0 = np.array([model.muscle_parameters(n)["l_SEE0"] for n in model.muscle_names])
     # Between the shortest length searched and the length at which the tendon goes slack
@@ -204,9 +204,9 @@ def test_equilibrium_has_no_ce_velocity(model, a):
 
 
 def test_equilibrium_statuses(model):
-    l_ce, status = model.equilibrium_lce(model.neutral_q(), np.zeros(model.n_muscles),
+    l_ce, status = model.equilibrium_lce(model.neutral_q(), np.zeros(model.nmuscle),
                                          return_status=True)
-    assert status == ["ok"] * model.n_muscles
+    assert status == ["ok"] * model.nmuscle
     assert all(isinstance(s, str) for s in status)
 
 
@@ -215,7 +215,7 @@ def test_equilibrium_without_activity(model):
     l_see0 = np.array([model.muscle_parameters(n)["l_SEE0"] for n in model.muscle_names])
     for q in random_postures(model, 20, seed=1):
         l_ce, status = model.equilibrium_lce(q, 0.0, return_status=True)
-        assert status == ["ok"] * model.n_muscles
+        assert status == ["ok"] * model.nmuscle
         L = model.muscle_lengths(q)
         slack_pee = [i for i, name in enumerate(model.muscle_names)
                      if allmin.mtu_eval(model, name, L[i] - l_see0[i], L[i], 0, 0)["F_PEE"][0] == 0]
@@ -264,9 +264,9 @@ def test_mtu_eval(model):
 
 
 def test_activation_rhs_and_activity_closed_form(model):
-    p = model.activation_parameters
+    p = model.activation
     assert p["rho_model"] == "rockenfeller_guenther_2018"
-    n = model.n_muscles
+    n = model.nmuscle
     rng = np.random.default_rng(5)
     u = rng.uniform(-0.5, 1.5, n)  # outside [0, 1] too: clamped
     gamma = rng.uniform(0, 1, n)
@@ -286,7 +286,7 @@ def test_activation_rhs_and_activity_closed_form(model):
 
 
 def test_errors(model):
-    n, nv = model.n_muscles, model.nv
+    n, nv = model.nmuscle, model.nv
     q = model.neutral_q()
     bad_q = q.copy()
     bad_q[3] = np.nan

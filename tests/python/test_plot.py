@@ -210,7 +210,7 @@ def test_moment_arm_figures(cli, tmp_path, model):
         assert line.get_label().startswith(muscle + ": ")
         d = model.dof_names.index(dof)
         deg, cm = line.get_data()
-        lo, hi = np.degrees(model.dof_ranges[d])
+        lo, hi = np.degrees([model.dof_range_lower[d], model.dof_range_upper[d]])
         assert deg[0] == pytest.approx(lo) and deg[-1] == pytest.approx(hi)
         for k in (0, len(deg) // 2, len(deg) - 1):
             q = model.neutral_q()

@@ -15,7 +15,7 @@ def model():
 def test_state_layout_and_rest_state(model):
     sim = allmin.Simulation(model)
     names = sim.state_names
-    n = model.nq + model.nv + 2 * model.n_muscles
+    n = model.nq + model.nv + 2 * model.nmuscle
     assert len(names) == n
     assert names[0] == "q/" + model.dof_names[0]
     assert names[model.nq] == "qd/" + model.dof_names[0]
@@ -25,10 +25,10 @@ def test_state_layout_and_rest_state(model):
     assert y0.shape == (n,)
     # The CE lengths are the static equilibria of model.equilibrium_lce at the activity that
     # gamma gives (checked through the force balance: dl_CE = 0 at rest).
-    lce = y0[model.nq + model.nv: model.nq + model.nv + model.n_muscles]
+    lce = y0[model.nq + model.nv: model.nq + model.nv + model.nmuscle]
     L = model.muscle_lengths(y0[:model.nq])
     for i, name in enumerate(model.muscle_names):
-        a = model.activity(0.05 * np.ones(model.n_muscles), lce)[i]
+        a = model.activity(0.05 * np.ones(model.nmuscle), lce)[i]
         out = allmin.mtu_eval(model, name, lce[i], L[i], 0.0, a)
         assert abs(out["dl_CE"][0]) < 1e-9, name
 
@@ -38,7 +38,7 @@ def test_stepping_flexes_the_elbow_and_matches_one_long_advance(model):
     for split in (True, False):
         sim = allmin.Simulation(model, rtol=1e-8, atol=1e-8)
         sim.reset(sim.rest_state(gamma=0.01))
-        u = np.full(model.n_muscles, 0.01)
+        u = np.full(model.nmuscle, 0.01)
         sim.excitation = u
         sim.set_excitation("EF_r", 1.0)
         if split:
@@ -127,7 +127,7 @@ def test_contacts_from_python(model):
                           "anchor/1.x", "anchor/1.y", "anchor/1.z"]
     sim.reset(sim.rest_state())
     sim.step(1e-4)
-    c = sim.contact
+    c = sim.contact_data
     assert c["force"].shape == (2, 3)
     for i in range(2):
         d = c["penetration"][i]
@@ -147,13 +147,13 @@ def test_friction_switches_are_located_events(model):
     # allows (sliding exactly mu_k F_n, sticking at most mu_s F_n).
     sim = allmin.Simulation(model, contacts=_foot_contacts(model))
     sim.reset(sim.rest_state())
-    assert not any(sim.contact["sliding"])
+    assert not any(sim.contact_data["sliding"])
     sim = allmin.Simulation(model, contacts=_foot_contacts(model, mu_static=0.0,
                                                             mu_kinetic=0.0))
     sim.reset(sim.rest_state())
-    assert all(sim.contact["sliding"])
+    assert all(sim.contact_data["sliding"])
     sim.step(0.05)
-    c = sim.contact
+    c = sim.contact_data
     assert sim.stats["events"] == 0
     for i in range(2):
         assert c["sliding"][i]
@@ -164,7 +164,7 @@ def test_friction_switches_are_located_events(model):
     sim.reset(sim.rest_state())
     for _ in range(10):
         sim.step(0.005)
-        c = sim.contact
+        c = sim.contact_data
         for i in range(2):
             tangential = np.linalg.norm(c["force"][i][:2])
             if c["sliding"][i]:
@@ -186,7 +186,7 @@ def test_ellipsoid_contacts_from_python(model):
     sim.reset(sim.rest_state())
     sim.step(1e-4)
     for i in range(2):
-        assert sim.contact["penetration"][i] == pytest.approx(0.002, abs=1e-4)
+        assert sim.contact_data["penetration"][i] == pytest.approx(0.002, abs=1e-4)
 
 
 @pytest.mark.parametrize("change, message", [

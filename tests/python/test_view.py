@@ -71,7 +71,7 @@ def test_view_embeds_the_run(cli, arm_run):
     assert d["dofs"] == model.dof_names
     assert d["frames"] == len(rows) == 11 and d["stride"] == 1
     np.testing.assert_allclose(a["time"], rows[:, 0], atol=1e-7)
-    nb, nm = model.n_bodies, model.n_muscles
+    nb, nm = model.nbody, model.nmuscle
     poses = a["body_pose"].reshape(len(rows), nb, 7)
     for f in (0, 5, 10):
         q = rows[f, [col["q/" + n] for n in model.dof_names]]
@@ -87,7 +87,7 @@ def test_view_embeds_the_run(cli, arm_run):
                                    rows[f, [col["a/" + n] for n in model.muscle_names]], rtol=1e-6)
         np.testing.assert_allclose(a["force"].reshape(-1, nm)[f],
                                    rows[f, [col["f/" + n] for n in model.muscle_names]], rtol=1e-6)
-        np.testing.assert_allclose(a["angles"].reshape(-1, model.n_dofs)[f], np.degrees(q), atol=1e-4)
+        np.testing.assert_allclose(a["angles"].reshape(-1, model.ndof)[f], np.degrees(q), atol=1e-4)
     # The path points the page draws are the model's, on their bodies.
     world = model.path_points(rows[0, [col["q/" + n] for n in model.dof_names]])
     for m, muscle in enumerate(d["muscles"]):
