@@ -29,10 +29,7 @@ py::array model_array(py::object self) {
   return a;
 }
 
-}  // namespace
-
-void bind_model(py::module_& m) {
-  ModelClass model_class(m, "Model", "An immutable allmin model loaded from a model file.");
+void bind_model_fields(ModelClass& model_class) {
   model_class
       .def_static(
           "load",
@@ -112,6 +109,10 @@ void bind_model(py::module_& m) {
                              "seed eq. 2 threshold q_l, rad")
       .def_property_readonly("dof_limit_upper", &model_array<&Model::dof_limit_upper>,
                              "seed eq. 2 threshold q_u, rad");
+}
+
+// The multibody computations (multibody/, joint_limits/), in the Model's Data.
+void bind_multibody(ModelClass& model_class) {
   model_class
       .def_readonly("nq", &Model::nq, "number of position coordinates (20; 27 with a free root)")
       .def_readonly("nv", &Model::nv, "number of velocity coordinates = DoFs")
@@ -203,4 +204,12 @@ void bind_model(py::module_& m) {
                std::to_string(s.njoint()) + " joints, " + std::to_string(s.ndof()) + " DoFs, " +
                std::to_string(s.nmuscle()) + " muscles>";
       });
+}
+
+}  // namespace
+
+void bind_model(py::module_& m) {
+  ModelClass model_class(m, "Model", "An immutable allmin model loaded from a model file.");
+  bind_model_fields(model_class);
+  bind_multibody(model_class);
 }

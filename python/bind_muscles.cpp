@@ -100,10 +100,8 @@ void compute_paths(const ModelHandle& s, allmin::Data& d, const Array& q) {
   allmin::muscle_paths(s, d);
 }
 
-}  // namespace
-
-void bind_muscles(py::module_& m) {
-  ModelClass model_class = m.attr("Model");
+// Paths: lengths, moment arms, velocities, path points, generalized forces (muscles/muscle_path).
+void bind_muscle_paths(ModelClass& model_class) {
   model_class
       .def("muscle_parameters", &muscle_parameters, py::arg("name"),
            "All Haeufle 2014 parameters of the named muscle (after overrides)")
@@ -195,7 +193,12 @@ void bind_muscles(py::module_& m) {
           },
           py::arg("q"), py::arg("f_mtu"),
           "(nv,) generalized muscle forces -(dL/dq)^T F_MTU at posture q for MTU forces f_mtu "
-          "(nmuscle,) in N")
+          "(nmuscle,) in N");
+}
+
+// Equilibria and activation (muscles/equilibrium, muscles/activation).
+void bind_muscle_dynamics(ModelClass& model_class) {
+  model_class
       .def(
           "equilibrium_lce",
           [](ModelHandle& s, const Array& q, const Array& a, bool return_status) -> py::object {
@@ -258,7 +261,14 @@ void bind_muscles(py::module_& m) {
         d["k"] = s.activation.k;
         return d;
       });
+}
 
+}  // namespace
+
+void bind_muscles(py::module_& m) {
+  ModelClass model_class = m.attr("Model");
+  bind_muscle_paths(model_class);
+  bind_muscle_dynamics(model_class);
   m.def(
       "mtu_equilibrium",
       [](const ModelHandle& s, const std::string& name, const Array& l_mtu, const Array& a) {

@@ -13,6 +13,7 @@
 #include "controllers/lambda_controller.hpp"
 #include "controllers/reflex_controller.hpp"
 #include "simulation/simulation.hpp"
+#include "simulation/state.hpp"
 
 namespace py = pybind11;
 using allmin::Model;
@@ -135,76 +136,159 @@ void add_controller(allmin::Simulation& sim, std::shared_ptr<allmin::Controller>
   }
 }
 
-}  // namespace
+// The value of `E` whose C++ to_string() is `text` (the C++ spelling, in one place), or a
+// ValueError listing them.
+template <typename E>
+E enum_arg(const std::string& text, std::initializer_list<E> values, const char* name) {
+  std::string choices;
+  for (const E value : values) {
+    if (allmin::to_string(value) == text) return value;
+    choices += (choices.empty() ? "'" : ", '") + std::string(allmin::to_string(value)) + "'";
+  }
+  throw py::value_error(std::string(name) + " must be one of " + choices + ", got '" + text + "'");
+}
 
-void bind_simulation(py::module_& m) {
+// Every IntegratorSettings field from Simulation's keyword arguments, checked as the scenario
+// reader checks its integrator section.
+struct IntegratorArgs {
+  std::string kind, jacobian, linear_solver;
+  double rtol, atol, fixed_step, max_step;
+  long max_steps;
+  int max_order, jacobian_interval;
+  std::optional<Array> atol_per_state;
+};
+
+allmin::IntegratorSettings integrator_settings(const IntegratorArgs& a, int state_size) {
+  using allmin::IntegratorKind, allmin::JacobianMethod, allmin::LinearSolverKind;
+  allmin::IntegratorSettings s;
+  s.kind = enum_arg(
+      a.kind, {IntegratorKind::cvode_bdf, IntegratorKind::arkode_erk, IntegratorKind::fixed_step},
+      "integrator");
+  s.jacobian = enum_arg(
+      a.jacobian, {JacobianMethod::structured, JacobianMethod::difference_quotient}, "jacobian");
+  s.linear_solver = enum_arg(a.linear_solver, {LinearSolverKind::schur, LinearSolverKind::dense},
+                             "linear_solver");
+  for (const auto& [name, value] : {std::pair<const char*, double>{"rtol", a.rtol},
+                                    {"atol", a.atol},
+                                    {"fixed_step", a.fixed_step}}) {
+    if (!(value > 0) || !std::isfinite(value)) {
+      throw py::value_error(std::string(name) + " must be a positive number");
+    }
+  }
+  if (!(a.max_step >= 0)) throw py::value_error("max_step must be >= 0 (0: no limit)");
+  if (a.max_steps < 1) throw py::value_error("max_steps must be >= 1");
+  if (a.max_order < 0 || a.max_order > 5) {
+    throw py::value_error("max_order must be in [0, 5] (0: CVODE's 5)");
+  }
+  if (a.jacobian_interval < 0) {
+    throw py::value_error("jacobian_interval must be >= 0 (0: CVODE's 51)");
+  }
+  const allmin::IntegratorSettings defaults;
+  if (s.kind != IntegratorKind::cvode_bdf &&
+      (a.max_order != defaults.max_order || a.jacobian_interval != defaults.jacobian_interval)) {
+    throw py::value_error("max_order and jacobian_interval are only for integrator 'cvode_bdf'");
+  }
+  s.rtol = a.rtol;
+  s.atol = a.atol;
+  s.fixed_step = a.fixed_step;
+  s.max_step = a.max_step;
+  s.max_steps = a.max_steps;
+  s.max_order = a.max_order;
+  s.jacobian_interval = a.jacobian_interval;
+  if (a.atol_per_state) {
+    const Eigen::VectorXd v =
+        vector_arg(*a.atol_per_state, "atol_per_state", state_size, "state size");
+    if ((v.array() <= 0).any()) throw py::value_error("atol_per_state must be positive");
+    s.atol_per_state.assign(v.data(), v.data() + v.size());
+  }
+  return s;
+}
+
+py::dict settings_dict(const allmin::IntegratorSettings& s) {
+  py::dict d;
+  d["integrator"] = std::string(allmin::to_string(s.kind));
+  d["rtol"] = s.rtol;
+  d["atol"] = s.atol;
+  d["atol_per_state"] = s.atol_per_state;
+  d["fixed_step"] = s.fixed_step;
+  d["max_step"] = s.max_step;
+  d["max_steps"] = s.max_steps;
+  d["max_order"] = s.max_order;
+  d["jacobian_interval"] = s.jacobian_interval;
+  d["jacobian"] = std::string(allmin::to_string(s.jacobian));
+  d["linear_solver"] = std::string(allmin::to_string(s.linear_solver));
+  return d;
+}
+
+using SimulationClass = py::class_<allmin::Simulation>;
+
+void bind_construction(SimulationClass& cls) {
   using allmin::Simulation;
-  py::class_<Simulation>(
-      m, "Simulation",
-      "A running simulation of a model, stepped from Python: state y = [q | qd | "
-      "l_CE | gamma] (state_names), stimulation u per muscle (excitation), "
-      "SUNDIALS integrators (docs/simulation.md).")
-      .def(py::init([](std::shared_ptr<ModelHandle> model, const std::string& integrator,
-                       double rtol, double atol, double fixed_step, double max_step, bool muscles,
-                       bool joint_limits, std::optional<py::dict> contacts) {
-             allmin::IntegratorSettings s;
-             if (integrator == "cvode_bdf") {
-               s.kind = allmin::IntegratorKind::cvode_bdf;
-             } else if (integrator == "arkode_erk") {
-               s.kind = allmin::IntegratorKind::arkode_erk;
-             } else if (integrator == "fixed_step") {
-               s.kind = allmin::IntegratorKind::fixed_step;
-             } else {
-               throw py::value_error(
-                   "integrator must be 'cvode_bdf', 'arkode_erk' or "
-                   "'fixed_step', got '" +
-                   integrator + "'");
+  const allmin::IntegratorSettings defaults;
+  cls.def(py::init([](std::shared_ptr<ModelHandle> model, const std::string& integrator,
+                      double rtol, double atol, double fixed_step, double max_step, bool muscles,
+                      bool joint_limits, std::optional<py::dict> contacts, long max_steps,
+                      int max_order, int jacobian_interval, const std::string& jacobian,
+                      const std::string& linear_solver, std::optional<Array> atol_per_state) {
+            allmin::RhsOptions o;
+            o.muscles = muscles;
+            o.joint_limits = joint_limits;
+            const allmin::ContactModel contact_model =
+                contacts ? contacts_arg(*model, *contacts) : allmin::ContactModel{};
+            // The state size: the layout of a simulation with these contacts.
+            const int size = Simulation(*model, {}, o, contact_model).layout().size;
+            const allmin::IntegratorSettings s = integrator_settings(
+                {integrator, jacobian, linear_solver, rtol, atol, fixed_step, max_step, max_steps,
+                 max_order, jacobian_interval, std::move(atol_per_state)},
+                size);
+            return std::make_unique<Simulation>(*model, s, o, contact_model);
+          }),
+          py::arg("model"), py::arg("integrator") = std::string(to_string(defaults.kind)),
+          py::arg("rtol") = defaults.rtol, py::arg("atol") = defaults.atol,
+          py::arg("fixed_step") = defaults.fixed_step, py::arg("max_step") = defaults.max_step,
+          py::arg("muscles") = true, py::arg("joint_limits") = true,
+          py::arg("contacts") = py::none(), py::arg("max_steps") = defaults.max_steps,
+          py::arg("max_order") = defaults.max_order,
+          py::arg("jacobian_interval") = defaults.jacobian_interval,
+          py::arg("jacobian") = std::string(to_string(defaults.jacobian)),
+          py::arg("linear_solver") = std::string(to_string(defaults.linear_solver)),
+          py::arg("atol_per_state") = py::none(), py::keep_alive<1, 2>(),
+          "integrator: 'cvode_bdf', 'arkode_erk' or 'fixed_step'; the other integrator "
+          "arguments are the fields of IntegratorSettings (simulation/integrator.hpp): rtol, atol "
+          "(or atol_per_state, one per state), fixed_step [s], max_step [s] (0: no limit), "
+          "max_steps per advance, and for cvode_bdf max_order (0: 5), jacobian_interval, "
+          "jacobian ('structured', 'difference_quotient'), linear_solver ('schur', 'dense')");
+  cls.def_property_readonly(
+      "integrator_settings",
+      [](const Simulation& sim) { return settings_dict(sim.integrator().settings()); },
+      "the settings the integrator runs with (as given to the constructor; max_step may be "
+      "lowered by controller delays)");
+}
+
+void bind_stepping(SimulationClass& cls) {
+  using allmin::Simulation;
+  cls.def(
+         "rest_state",
+         [](const Simulation& sim, std::optional<Array> q, double gamma) {
+           const Model& mod = sim.model();
+           Eigen::VectorXd qv =
+               q ? vector_arg(*q, "q", mod.nq, "nq") : Eigen::VectorXd::Zero(mod.nq);
+           if (!q && mod.root_nv() > 0) qv[3] = 1;  // identity quaternion
+           if (!(gamma >= 0 && gamma <= 1)) throw py::value_error("gamma must be in [0, 1]");
+           std::vector<allmin::EquilibriumStatus> statuses;
+           const Eigen::VectorXd y = sim.rest_state(qv, gamma, &statuses);
+           for (int i = 0; i < mod.nmuscle(); ++i) {
+             if (statuses[i] != allmin::EquilibriumStatus::ok) {
+               throw py::value_error("muscle '" + mod.muscle_names[i] +
+                                     "' has no static equilibrium here: " +
+                                     std::string(allmin::to_string(statuses[i])));
              }
-             for (const auto& [name, value] : {std::pair<const char*, double>{"rtol", rtol},
-                                               {"atol", atol},
-                                               {"fixed_step", fixed_step}}) {
-               if (!(value > 0) || !std::isfinite(value)) {
-                 throw py::value_error(std::string(name) + " must be a positive number");
-               }
-             }
-             if (!(max_step >= 0)) throw py::value_error("max_step must be >= 0 (0: no limit)");
-             s.rtol = rtol;
-             s.atol = atol;
-             s.fixed_step = fixed_step;
-             s.max_step = max_step;
-             allmin::RhsOptions o;
-             o.muscles = muscles;
-             o.joint_limits = joint_limits;
-             const allmin::ContactModel c =
-                 contacts ? contacts_arg(*model, *contacts) : allmin::ContactModel{};
-             return std::make_unique<Simulation>(*model, s, o, c);
-           }),
-           py::arg("model"), py::arg("integrator") = "cvode_bdf", py::arg("rtol") = 1e-6,
-           py::arg("atol") = 1e-8, py::arg("fixed_step") = 1e-4, py::arg("max_step") = 0.0,
-           py::arg("muscles") = true, py::arg("joint_limits") = true,
-           py::arg("contacts") = py::none(), py::keep_alive<1, 2>())
-      .def(
-          "rest_state",
-          [](const Simulation& sim, std::optional<Array> q, double gamma) {
-            const Model& mod = sim.model();
-            Eigen::VectorXd qv =
-                q ? vector_arg(*q, "q", mod.nq, "nq") : Eigen::VectorXd::Zero(mod.nq);
-            if (!q && mod.root_nv() > 0) qv[3] = 1;  // identity quaternion
-            if (!(gamma >= 0 && gamma <= 1)) throw py::value_error("gamma must be in [0, 1]");
-            std::vector<allmin::EquilibriumStatus> statuses;
-            const Eigen::VectorXd y = sim.rest_state(qv, gamma, &statuses);
-            for (int i = 0; i < mod.nmuscle(); ++i) {
-              if (statuses[i] != allmin::EquilibriumStatus::ok) {
-                throw py::value_error("muscle '" + mod.muscle_names[i] +
-                                      "' has no static equilibrium here: " +
-                                      std::string(allmin::to_string(statuses[i])));
-              }
-            }
-            return to_numpy(y);
-          },
-          py::arg("q") = py::none(), py::arg("gamma") = 0.01,
-          "a state at rest at posture q (default neutral): zero velocities, every muscle at "
-          "calcium level gamma in static equilibrium; ValueError if a muscle has none")
+           }
+           return to_numpy(y);
+         },
+         py::arg("q") = py::none(), py::arg("gamma") = 0.01,
+         "a state at rest at posture q (default neutral): zero velocities, every muscle at "
+         "calcium level gamma in static equilibrium; ValueError if a muscle has none")
       .def(
           "reset",
           [](Simulation& sim, const Array& y0, double t0) {
@@ -249,37 +333,41 @@ void bind_simulation(py::module_& m) {
             if (!std::isfinite(u)) throw py::value_error("u must be finite");
             sim.excitation()[muscle_index(sim.model(), name)] = u;
           },
-          py::arg("name"), py::arg("u"))
-      .def(
-          "add_lambda_controller",
-          [](Simulation& sim, std::optional<std::vector<std::string>> muscles, py::object kp,
-             py::object kd, double delay, py::object lambda_, py::object dlambda, bool hybrid) {
-            const Model& mod = sim.model();
-            const std::vector<int> ids = muscle_indices(mod, muscles);
-            const auto kps = per_muscle_values(mod, ids, kp, 3.0, "kp");
-            const auto kds = per_muscle_values(mod, ids, kd, 1.0, "kd");
-            const auto lambdas = per_muscle_values(
-                mod, ids, lambda_, std::numeric_limits<double>::quiet_NaN(), "lambda_");
-            const auto dlambdas = per_muscle_values(mod, ids, dlambda, 0.0, "dlambda");
-            std::vector<allmin::LambdaParameters> params(ids.size());
-            for (size_t i = 0; i < ids.size(); ++i)
-              params[i] = {kps[i], kds[i], lambdas[i], dlambdas[i]};
-            std::shared_ptr<allmin::Controller> c;
-            try {
-              c = std::make_shared<allmin::LambdaController>(ids, params, delay, hybrid);
-            } catch (const std::invalid_argument& e) {
-              throw py::value_error(e.what());
-            }
-            add_controller(sim, c);
-          },
-          py::arg("muscles") = py::none(), py::arg("kp") = 3.0, py::arg("kd") = 1.0,
-          py::arg("delay") = 0.0, py::arg("lambda_") = py::none(), py::arg("dlambda") = 0.0,
-          py::arg("hybrid") = false,
-          "equilibrium-point (lambda) control of `muscles` (default all): u = clamp([kp (l_CE - "
-          "lambda) + kd (dl_CE - dlambda)] / l_CEopt, 0, 1) while l_CE > lambda, else 0, with "
-          "l_CE, dl_CE delayed by `delay` s; hybrid=True adds the open-loop excitation before "
-          "clamping. kp (dimensionless), kd [s], lambda_ [m] (default: the l_CE at the next "
-          "reset) and dlambda [m/s]: a number, a list per muscle or a dict by muscle name")
+          py::arg("name"), py::arg("u"));
+}
+
+void bind_controllers(SimulationClass& cls) {
+  using allmin::Simulation;
+  cls.def(
+         "add_lambda_controller",
+         [](Simulation& sim, std::optional<std::vector<std::string>> muscles, py::object kp,
+            py::object kd, double delay, py::object lambda_, py::object dlambda, bool hybrid) {
+           const Model& mod = sim.model();
+           const std::vector<int> ids = muscle_indices(mod, muscles);
+           const auto kps = per_muscle_values(mod, ids, kp, 3.0, "kp");
+           const auto kds = per_muscle_values(mod, ids, kd, 1.0, "kd");
+           const auto lambdas = per_muscle_values(
+               mod, ids, lambda_, std::numeric_limits<double>::quiet_NaN(), "lambda_");
+           const auto dlambdas = per_muscle_values(mod, ids, dlambda, 0.0, "dlambda");
+           std::vector<allmin::LambdaParameters> params(ids.size());
+           for (size_t i = 0; i < ids.size(); ++i)
+             params[i] = {kps[i], kds[i], lambdas[i], dlambdas[i]};
+           std::shared_ptr<allmin::Controller> c;
+           try {
+             c = std::make_shared<allmin::LambdaController>(ids, params, delay, hybrid);
+           } catch (const std::invalid_argument& e) {
+             throw py::value_error(e.what());
+           }
+           add_controller(sim, c);
+         },
+         py::arg("muscles") = py::none(), py::arg("kp") = 3.0, py::arg("kd") = 1.0,
+         py::arg("delay") = 0.0, py::arg("lambda_") = py::none(), py::arg("dlambda") = 0.0,
+         py::arg("hybrid") = false,
+         "equilibrium-point (lambda) control of `muscles` (default all): u = clamp([kp (l_CE - "
+         "lambda) + kd (dl_CE - dlambda)] / l_CEopt, 0, 1) while l_CE > lambda, else 0, with "
+         "l_CE, dl_CE delayed by `delay` s; hybrid=True adds the open-loop excitation before "
+         "clamping. kp (dimensionless), kd [s], lambda_ [m] (default: the l_CE at the next "
+         "reset) and dlambda [m/s]: a number, a list per muscle or a dict by muscle name")
       .def(
           "add_reflex_controller",
           [](Simulation& sim, std::optional<std::vector<std::string>> muscles, py::object threshold,
@@ -330,12 +418,16 @@ void bind_simulation(py::module_& m) {
               out.append(controller_dict(sim.model(), *c));
             return out;
           },
-          "the controllers and their parameters (lambda filled in once started)")
-      .def_property_readonly(
-          "data", [](Simulation& sim) -> allmin::Data& { return sim.data(); },
-          py::return_value_policy::reference_internal,
-          "the simulation's workspace (allmin.Data, numpy views) at the current state: every "
-          "stage's results, as the right-hand side left them")
+          "the controllers and their parameters (lambda filled in once started)");
+}
+
+void bind_state(SimulationClass& cls) {
+  using allmin::Simulation;
+  cls.def_property_readonly(
+         "data", [](Simulation& sim) -> allmin::Data& { return sim.data(); },
+         py::return_value_policy::reference_internal,
+         "the simulation's workspace (allmin.Data, numpy views) at the current state: every "
+         "stage's results, as the right-hand side left them")
       .def_property_readonly(
           "applied_excitation",
           [](Simulation& sim) { return to_numpy(sim.data().muscle_excitation); },
@@ -378,4 +470,17 @@ void bind_simulation(py::module_& m) {
         d["events"] = st.events;
         return d;
       });
+}
+
+}  // namespace
+
+void bind_simulation(py::module_& m) {
+  SimulationClass cls(m, "Simulation",
+                      "A running simulation of a model, stepped from Python: state y = [q | qd | "
+                      "l_CE | gamma] (state_names), stimulation u per muscle (excitation), "
+                      "SUNDIALS integrators (docs/simulation.md).");
+  bind_construction(cls);
+  bind_stepping(cls);
+  bind_controllers(cls);
+  bind_state(cls);
 }

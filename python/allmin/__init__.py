@@ -14,8 +14,8 @@ Stepping a simulation: ``sim = allmin.Simulation(model)``, ``sim.reset(sim.rest_
 A scenario file: ``r = allmin.simulate("scenarios/braking.yaml")``, then ``r["time"]``,
 ``r["q/lumbar_flex_ext"]``, ``r["summary"]["points"]["head"]``.
 """
-from ._allmin import (IntegrationError, Model, ModelError, Simulation, bundled_model_path,
+from ._allmin import (Data, IntegrationError, Model, ModelError, Simulation, bundled_model_path,
                       mtu_equilibrium, mtu_eval, simulate, validate, __version__)
 
-__all__ = ["IntegrationError", "Model", "ModelError", "Simulation", "bundled_model_path",
+__all__ = ["Data", "IntegrationError", "Model", "ModelError", "Simulation", "bundled_model_path",
            "mtu_equilibrium", "mtu_eval", "simulate", "validate", "__version__"]
