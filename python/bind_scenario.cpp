@@ -162,30 +162,9 @@ py::dict simulate_scenario(const std::string& file, std::optional<std::string> o
   };
   py::dict result = columns(table.columns, table.values);
   if (!table.path_columns.empty()) result["paths"] = columns(table.path_columns, table.path_values);
-  py::dict s;
-  s["complete"] = summary.complete;
-  s["error"] = summary.error;
-  s["simulated_time"] = summary.simulated_time;
-  s["wall_time"] = summary.wall_time;
-  s["real_time_factor"] = summary.real_time_factor;
-  s["steps"] = summary.steps;
-  s["rhs_evaluations"] = summary.rhs_evaluations;
-  s["rows"] = summary.rows;
-  s["peak_muscle_force"] = py::make_tuple(summary.peak_muscle, summary.peak_muscle_force);
-  s["peak_contact_force"] = py::make_tuple(summary.peak_contact, summary.peak_contact_force);
-  py::dict points;
-  for (const allmin::PointExcursion& e : summary.excursions) {
-    py::dict p;
-    p["frame"] = summary.point_frame;
-    p["min_displacement"] =
-        std::vector<double>(e.min_displacement.data(), e.min_displacement.data() + 3);
-    p["max_displacement"] =
-        std::vector<double>(e.max_displacement.data(), e.max_displacement.data() + 3);
-    p["max_distance"] = e.max_distance;
-    points[py::str(e.name)] = p;
-  }
-  s["points"] = points;
-  result["summary"] = s;
+  // summary.json's own serialisation (one place), friction_switches included.
+  result["summary"] =
+      py::module_::import("json").attr("loads")(allmin::summary_json(loaded.scenario, summary));
   return result;
 }
 
@@ -196,9 +175,10 @@ void bind_scenario(py::module_& m) {
         "Runs a scenario file (allmin-scenario/1, docs/scenario-format.md) as `allmin simulate` "
         "does. Returns a dict: every results column by name ('time', 'q/<dof>', 'a/<muscle>', "
         "...; numpy arrays, one entry per output time), 'paths' (a dict of the path-point "
-        "columns, when the scenario asks for them) and 'summary' (complete, error, "
-        "simulated_time, wall_time, real_time_factor, steps, rhs_evaluations, rows, peaks, "
-        "points). With out_dir it also writes the results folder there. A failed integration "
+        "columns, when the scenario asks for them) and 'summary' (the dict of summary.json: "
+        "complete, error, simulated_time, wall_time, real_time_factor, steps, rhs_evaluations, "
+        "friction_switches, rows, peak_muscle_force, peak_contact_force, points). With out_dir it "
+        "also writes the results folder there. A failed integration "
         "is not raised: summary['complete'] is False and summary['error'] says why; a bad "
         "scenario raises ModelError.");
 }

@@ -141,6 +141,35 @@ void write_scene(const Model& model, const Scenario& scenario, const fs::path& f
 
 }  // namespace
 
+std::string summary_json(const Scenario& scenario, const RunSummary& summary) {
+  nlohmann::json j;
+  j["scenario"] = scenario.file;
+  j["model"] = scenario.model_file;
+  j["integrator"] = std::string(to_string(scenario.integrator.kind));
+  j["complete"] = summary.complete;
+  if (!summary.complete) j["error"] = summary.error;
+  j["simulated_time"] = summary.simulated_time;
+  j["wall_time"] = summary.wall_time;
+  j["real_time_factor"] = summary.real_time_factor;
+  j["steps"] = summary.steps;
+  j["rhs_evaluations"] = summary.rhs_evaluations;
+  if (!scenario.contacts.pairs.empty()) j["friction_switches"] = summary.friction_switches;
+  j["rows"] = summary.rows;
+  j["peak_muscle_force"] = {{"muscle", summary.peak_muscle}, {"force", summary.peak_muscle_force}};
+  if (!scenario.contacts.pairs.empty()) {
+    j["peak_contact_force"] = {{"pair", summary.peak_contact},
+                               {"normal_force", summary.peak_contact_force}};
+  }
+  for (const PointExcursion& e : summary.excursions) {
+    const auto vec = [](const Vec3& v) { return std::vector<double>{v.x(), v.y(), v.z()}; };
+    j["points"][e.name] = {{"frame", summary.point_frame},
+                           {"min_displacement", vec(e.min_displacement)},
+                           {"max_displacement", vec(e.max_displacement)},
+                           {"max_distance", e.max_distance}};
+  }
+  return j.dump(2);
+}
+
 RunSummary run_scenario(const Model& model, const Scenario& scenario, const std::string& out_dir,
                         std::ostream* progress, RunTable* table,
                         const std::function<void(Simulation&)>& prepare) {
@@ -363,32 +392,7 @@ RunSummary run_scenario(const Model& model, const Scenario& scenario, const std:
 
   write_opensim_states(model, fs::path(out_dir) / "states.sto", sto_rows, summary.rows);
 
-  nlohmann::json j;
-  j["scenario"] = scenario.file;
-  j["model"] = scenario.model_file;
-  j["integrator"] = std::string(to_string(scenario.integrator.kind));
-  j["complete"] = summary.complete;
-  if (!summary.complete) j["error"] = summary.error;
-  j["simulated_time"] = summary.simulated_time;
-  j["wall_time"] = summary.wall_time;
-  j["real_time_factor"] = summary.real_time_factor;
-  j["steps"] = summary.steps;
-  j["rhs_evaluations"] = summary.rhs_evaluations;
-  if (npair > 0) j["friction_switches"] = summary.friction_switches;
-  j["rows"] = summary.rows;
-  j["peak_muscle_force"] = {{"muscle", summary.peak_muscle}, {"force", summary.peak_muscle_force}};
-  if (npair > 0) {
-    j["peak_contact_force"] = {{"pair", summary.peak_contact},
-                               {"normal_force", summary.peak_contact_force}};
-  }
-  for (const PointExcursion& e : summary.excursions) {
-    const auto vec = [](const Vec3& v) { return std::vector<double>{v.x(), v.y(), v.z()}; };
-    j["points"][e.name] = {{"frame", summary.point_frame},
-                           {"min_displacement", vec(e.min_displacement)},
-                           {"max_displacement", vec(e.max_displacement)},
-                           {"max_distance", e.max_distance}};
-  }
-  std::ofstream(fs::path(out_dir) / "summary.json") << j.dump(2) << "\n";
+  std::ofstream(fs::path(out_dir) / "summary.json") << summary_json(scenario, summary) << "\n";
   write_scene(model, scenario, fs::path(out_dir) / "scene.json");
   return summary;
 }

@@ -59,6 +59,10 @@ struct RunTable {
   std::vector<double> path_values;
 };
 
+// summary.json's text (2-space indent, no final newline): the one serialisation of a run's
+// summary, also for Python's allmin.simulate.
+std::string summary_json(const Scenario& scenario, const RunSummary& summary);
+
 // Runs `scenario`. With a non-empty `out_dir`, writes the results folder there; with `table`,
 // also keeps every output row in it. `progress`, if given, receives a one-line progress bar
 // (carriage returns).
