@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "binding.hpp"
 #include "model/model.hpp"
 #include "scenario/results_schema.hpp"
 #include "scenario/scenario.hpp"
@@ -41,8 +42,9 @@ py::dict schema_dict(const allmin::ResultsSchema& schema) {
 void bind_results(py::module_& m) {
   m.def(
       "results_schema",
-      [](const allmin::Model& model, bool controls, const std::vector<std::string>& pairs,
-         const std::vector<std::string>& points, bool paths) {
+      [](const allmin::python::ModelHandle& model, bool controls,
+         const std::vector<std::string>& pairs, const std::vector<std::string>& points,
+         bool paths) {
         return schema_dict(allmin::results_schema(model, {controls, pairs, points, paths}));
       },
       py::arg("model"), py::arg("controls") = false, py::arg("pairs") = std::vector<std::string>{},
