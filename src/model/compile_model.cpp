@@ -147,8 +147,23 @@ class ModelCompiler {
       }
       check_inertia(inertia, inertia_loc, inertia_field);
       model_.body_inertia.push_back(inertia);
+      add_principal_axes(inertia);
     }
     if (model_.body_names.empty()) fail(SourceLoc{}, "bodies", "the model has no bodies");
+  }
+
+  // inertia = A diag(d) A^T (Model::body_principal_axes, _moments, _identity).
+  void add_principal_axes(const Mat3& inertia) {
+    const bool diagonal = inertia(0, 1) == 0 && inertia(0, 2) == 0 && inertia(1, 2) == 0;
+    if (diagonal) {
+      model_.body_principal_axes.push_back(Mat3::Identity());
+      model_.body_principal_moments.push_back(inertia.diagonal());
+    } else {
+      const Eigen::SelfAdjointEigenSolver<Mat3> solver(inertia);
+      model_.body_principal_axes.push_back(solver.eigenvectors());
+      model_.body_principal_moments.push_back(solver.eigenvalues());
+    }
+    model_.body_principal_identity.push_back(diagonal);
   }
 
   void check_inertia(const Mat3& inertia, SourceLoc loc, const std::string& field) const {

@@ -1,7 +1,5 @@
 #include "model/data.hpp"
 
-#include <Eigen/Eigenvalues>
-
 namespace allmin {
 
 Data::Data(const Model& model)
@@ -41,19 +39,6 @@ Data::Data(const Model& model)
       muscle_generalized_force(VecX::Zero(model.nv)) {
   root_pose = {model.root_rotation, model.root_position};
   for (int m = 0; m < model.nmuscle(); ++m) muscle_lce[m] = model.muscle_params[m].l_CEopt;
-  for (int b = 0; b < model.nbody(); ++b) {
-    const Mat3& I = model.body_inertia[b];
-    const bool diagonal = I(0, 1) == 0 && I(0, 2) == 0 && I(1, 2) == 0;
-    if (diagonal) {
-      body_principal_axes.push_back(Mat3::Identity());
-      body_principal_moments.push_back(I.diagonal());
-    } else {
-      const Eigen::SelfAdjointEigenSolver<Mat3> solver(I);
-      body_principal_axes.push_back(solver.eigenvectors());
-      body_principal_moments.push_back(solver.eigenvalues());
-    }
-    body_principal_identity.push_back(diagonal);
-  }
 }
 
 }  // namespace allmin

@@ -41,11 +41,6 @@ struct Data {
   // neural stimulation u of each MTU (nmuscle each).
   VecX muscle_lce, muscle_gamma, muscle_excitation;
 
-  // ---- Constants derived from the model once (constructor) --------------------------------
-  std::vector<Mat3> body_principal_axes;      // rotational inertia about the COM = A diag(d) A^T
-  std::vector<Vec3> body_principal_moments;   // d
-  std::vector<char> body_principal_identity;  // A is the identity (no rotation needed)
-
   // ---- Position stage: kinematics_position() ---------------------------------------------
   std::vector<Transform> body_pose;          // body frame in the world
   std::vector<double> joint_sin, joint_cos;  // of every joint coordinate (q's joint part)

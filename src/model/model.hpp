@@ -108,8 +108,11 @@ struct Model {
   std::vector<int> body_parent;  // parent body id, -1 for the root
   std::vector<int> body_joint;   // id of the joint whose child it is, -1 for the root
   std::vector<double> body_mass;
-  std::vector<Vec3> body_com;      // centre of mass in the body frame
-  std::vector<Mat3> body_inertia;  // about the centre of mass, body axes
+  std::vector<Vec3> body_com;                 // centre of mass in the body frame
+  std::vector<Mat3> body_inertia;             // about the centre of mass, body axes
+  std::vector<Mat3> body_principal_axes;      // body_inertia = A diag(d) A^T
+  std::vector<Vec3> body_principal_moments;   // d
+  std::vector<char> body_principal_identity;  // A is the identity (no rotation needed)
   std::vector<EllipticCylinder> body_geometry;
   std::vector<std::optional<Vec3>> body_distal;  // distal point in the body frame, if defined
   std::vector<Vec3> body_color;

@@ -11,8 +11,8 @@ void world_inertias(const Model& model, Data& data) {
   for (int b = 0; b < model.nbody(); ++b) {
     const Transform& pose = data.body_pose[b];
     const Mat3 axes =
-        data.body_principal_identity[b] ? pose.R : Mat3(pose.R * data.body_principal_axes[b]);
-    const Vec3& d = data.body_principal_moments[b];
+        model.body_principal_identity[b] ? pose.R : Mat3(pose.R * model.body_principal_axes[b]);
+    const Vec3& d = model.body_principal_moments[b];
     const double m = model.body_mass[b];
     const Vec3 c = pose.R * model.body_com[b] + pose.p;
     RigidInertia& I = data.body_world_inertia[b];
