@@ -7,11 +7,8 @@
 #include <Eigen/Core>
 
 #include "model/data.hpp"
-#include "multibody/kinematics.hpp"
-#include "muscles/equilibrium.hpp"
-#include "muscles/muscle_path.hpp"
 #include "scenario/run.hpp"
-#include "simulation/state.hpp"
+#include "simulation/rest_state.hpp"
 
 namespace allmin::bench {
 
@@ -19,18 +16,8 @@ namespace allmin::bench {
 // CE length in posture q (no contact states).
 inline Eigen::VectorXd equilibrium_state(const Model& model, Data& data, const Eigen::VectorXd& q,
                                          const Eigen::VectorXd& qd, double gamma) {
-  const StateLayout layout(model);
-  Eigen::VectorXd y = Eigen::VectorXd::Zero(layout.size);
-  y.head(model.nq) = q;
-  y.segment(layout.qd, model.nv) = qd;
-  kinematics_position(model, data, q);
-  muscle_paths(model, data);
-  for (int m = 0; m < model.nmuscle(); ++m) {
-    y[layout.lce + m] = equilibrium_lce_for_calcium(model.muscle_constants[m], model.activation,
-                                                    data.muscle_length[m], gamma)
-                            .l_CE;
-    y[layout.gamma + m] = gamma;
-  }
+  Eigen::VectorXd y = rest_state(model, data, q, gamma);
+  y.segment(StateLayout(model).qd, model.nv) = qd;
   return y;
 }
 

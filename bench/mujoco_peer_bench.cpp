@@ -260,7 +260,9 @@ void BM_Peer_Ours_MusclesOn(benchmark::State& state) {
   const PassiveMotion& motion = passive_motion();
   IntegratorSettings settings;
   if (state.range(0) == 1) settings.kind = IntegratorKind::arkode_erk;
-  Simulation sim(model, settings);
+  Environment environment;
+  environment.integrator = settings;
+  Simulation sim(model, environment);
   Eigen::VectorXd y0 = sim.rest_state(motion.q0, 0.01);
   y0.segment(sim.layout().qd, model.nv) = motion.qd0;
   sim.excitation().setConstant(0.01);

@@ -117,11 +117,13 @@ std::vector<VecX> rhs_states(const Model& model) {
 void time_rhs(benchmark::State& state, const Model& model) {
   const std::vector<VecX> ys = rhs_states(model);
   Data data(model);
+  const Environment environment;
+  Workspace workspace(model, environment);
   data.muscle_excitation.setConstant(0.3);
   VecX ydot(StateLayout(model).size);
   size_t i = 0;
   for (auto _ : state) {
-    evaluate_rhs(model, data, {}, 0, ys[i].data(), ydot.data());
+    evaluate_rhs(model, environment, data, workspace, 0, ys[i].data(), ydot.data());
     benchmark::DoNotOptimize(ydot.data());
     benchmark::ClobberMemory();
     i = (i + 1) % ys.size();

@@ -84,26 +84,25 @@ BENCHMARK(BM_BrakingNewton)
     ->MeasureProcessCPUTime()
     ->UseRealTime();
 
+Environment braking_environment(const LoadedScenario& loaded) {
+  Environment e;
+  e.contacts = loaded.scenario.contacts;
+  e.root_motion.emplace(loaded.scenario.vehicle_motion, loaded.model.root_rotation,
+                        loaded.model.root_position);
+  e.integrator = loaded.scenario.integrator;
+  return compile_environment(loaded.model, std::move(e));
+}
+
 // The passive braking run's states every 10 ms, with its simulation set-up, for the stage timings.
 struct BrakingStates {
   const LoadedScenario& loaded = scenario(2);  // braking-passive
-  VehicleMotion vehicle{loaded.scenario.vehicle_motion, loaded.model.root_rotation,
-                        loaded.model.root_position};
+  // The right-hand side's environment for these states: the vehicle's motion, the scenario's
+  // contacts.
+  Environment environment = braking_environment(loaded);
   std::vector<VecX> y;
   std::vector<double> t;
-  // The right-hand side's options for these states: the vehicle's motion, the scenario's
-  // contacts writing into `contact_data`.
-  RhsOptions rhs_options(ContactData& contact_data) const {
-    RhsOptions options;
-    options.root_motion = &vehicle;
-    options.contacts = &loaded.scenario.contacts;
-    options.contact_data = &contact_data;
-    return options;
-  }
   BrakingStates() {
-    RhsOptions options;
-    options.root_motion = &vehicle;
-    Simulation sim(loaded.model, loaded.scenario.integrator, options, loaded.scenario.contacts);
+    Simulation sim(loaded.model, environment);
     sim.excitation().setConstant(0.01);
     sim.reset(0, sim.rest_state(loaded.scenario.initial_q, loaded.scenario.initial_gamma));
     for (int k = 1; k <= 80; ++k) {
@@ -126,7 +125,8 @@ enum Stage { kKinematics, kPaths, kMuscles, kLimits, kContact, kDynamics, kWhole
 void BM_BrakingStage(benchmark::State& state) {
   const BrakingStates& b = braking_states();
   const Model& model = b.loaded.model;
-  const ContactModel& contacts = b.loaded.scenario.contacts;
+  const Environment& environment = b.environment;
+  const ContactModel& contacts = environment.contacts;
   const Stage stage = static_cast<Stage>(state.range(0));
   static const char* const kNames[] = {"kinematics (root motion, position, velocity)",
                                        "muscle paths + velocities",
@@ -136,15 +136,16 @@ void BM_BrakingStage(benchmark::State& state) {
                                        "forward dynamics",
                                        "whole right-hand side"};
   state.SetLabel(kNames[stage]);
-  ContactData contact_data(contacts);
-  const RhsOptions options = b.rhs_options(contact_data);
-  const StateLayout layout = state_layout(model, options);
+  Workspace workspace(model, environment);
+  ContactData& contact_data = workspace.contact;
+  const StateLayout layout = state_layout(model, environment);
   VecX ydot(layout.size);
   std::vector<Data> prepared;
   for (size_t i = 0; i < b.y.size(); ++i) {
     prepared.emplace_back(model);
     prepared.back().muscle_excitation.setConstant(0.01);
-    evaluate_rhs(model, prepared.back(), options, b.t[i], b.y[i].data(), ydot.data());
+    evaluate_rhs(model, environment, prepared.back(), workspace, b.t[i], b.y[i].data(),
+                 ydot.data());
   }
   size_t i = 0;
   for (auto _ : state) {
@@ -154,7 +155,7 @@ void BM_BrakingStage(benchmark::State& state) {
         qd(y.data() + layout.qd, model.nv);
     switch (stage) {
       case kKinematics:
-        b.vehicle.apply(b.t[i], data);
+        environment.root_motion->apply(b.t[i], data);
         kinematics_position(model, data, q);
         kinematics_velocity(model, data, qd);
         break;
@@ -179,7 +180,7 @@ void BM_BrakingStage(benchmark::State& state) {
         forward_dynamics_after_kinematics(model, data, data.generalized_force);
         break;
       case kWhole:
-        evaluate_rhs(model, data, options, b.t[i], y.data(), ydot.data());
+        evaluate_rhs(model, environment, data, workspace, b.t[i], y.data(), ydot.data());
         break;
     }
     benchmark::DoNotOptimize(data.qdd.data());
@@ -197,25 +198,24 @@ enum NewtonPart { kJacobian, kFactorize, kRefactorize, kSolve };
 void BM_BrakingNewtonAlgebra(benchmark::State& state) {
   const BrakingStates& b = braking_states();
   const Model& model = b.loaded.model;
-  const ContactModel& contacts = b.loaded.scenario.contacts;
+  const Environment& environment = b.environment;
   const NewtonPart part = static_cast<NewtonPart>(state.range(0));
   static const char* const kNames[] = {"structured Jacobian", "Schur factorization of I - gJ",
                                        "Schur refactorization, same J, new g", "Schur solve"};
   state.SetLabel(kNames[part]);
-  ContactData contact_data(contacts);
-  const RhsOptions options = b.rhs_options(contact_data);
-  const StateLayout layout = state_layout(model, options);
+  Workspace workspace(model, environment);
+  const StateLayout layout = state_layout(model, environment);
   const int n = layout.size;
   Data data(model);
-  StructuredJacobian jacobian(model, options);
+  StructuredJacobian jacobian(model, environment, workspace);
   BlockSchurSolver solver(n, jacobian.local_blocks(), jacobian.kinematic_pairs());
   const RhsFunction rhs = [&](double t, const double* y, double* ydot) {
     data.muscle_excitation.setConstant(0.01);
-    evaluate_rhs(model, data, options, t, y, ydot);
+    evaluate_rhs(model, environment, data, workspace, t, y, ydot);
   };
   const RhsFunction same_positions_rhs = [&](double t, const double* y, double* ydot) {
     data.muscle_excitation.setConstant(0.01);
-    evaluate_rhs_same_positions(model, data, options, t, y, ydot);
+    evaluate_rhs_same_positions(model, environment, data, workspace, t, y, ydot);
   };
   const auto open_loop = [](double, VecX& u) { u.setConstant(0.01); };
   // Per state: J, prepared outside the timed loop for the later parts, whose Newton matrix

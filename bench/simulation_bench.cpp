@@ -3,9 +3,6 @@
 
 #include "bench_runs.hpp"
 #include "bench_states.hpp"
-#include "multibody/kinematics.hpp"
-#include "muscles/equilibrium.hpp"
-#include "muscles/muscle_path.hpp"
 #include "simulation/integrator.hpp"
 #include "simulation/rhs.hpp"
 #include "simulation/simulation.hpp"
@@ -29,11 +26,13 @@ void BM_FullRhs(benchmark::State& state) {
   const Model& model = bundled_model();
   static const std::vector<VecX> ys = rhs_states();
   Data data(model);
+  const Environment environment;
+  Workspace workspace(model, environment);
   data.muscle_excitation.setConstant(0.3);
   VecX ydot(StateLayout(model).size);
   size_t i = 0;
   for (auto _ : state) {
-    evaluate_rhs(model, data, {}, 0, ys[i].data(), ydot.data());
+    evaluate_rhs(model, environment, data, workspace, 0, ys[i].data(), ydot.data());
     benchmark::DoNotOptimize(ydot.data());
     i = (i + 1) % ys.size();
   }
@@ -48,23 +47,19 @@ void BM_ArmFlexion(benchmark::State& state) {
   const IntegratorKind kind = static_cast<IntegratorKind>(state.range(0));
   const double tol = state.range(1) == 6 ? 1e-6 : 1e-4;
   Data data(model);
-  VecX y0 = VecX::Zero(layout.size);
-  kinematics_position(model, data, y0.head(model.nq));
-  muscle_paths(model, data);
-  for (int m = 0; m < model.nmuscle(); ++m) {
-    y0[layout.gamma + m] = 0.01;
-    y0[layout.lce + m] = equilibrium_lce_for_calcium(model.muscle_constants[m], model.activation,
-                                                     data.muscle_length[m], 0.01)
-                             .l_CE;
-    data.muscle_excitation[m] = 0.01;
-  }
+  const VecX y0 = rest_state(model, data, VecX::Zero(model.nq), 0.01);
+  data.muscle_excitation.setConstant(0.01);
   data.muscle_excitation[model.muscle_id("EF_r")] = 1.0;
+  const Environment environment;
+  Workspace workspace(model, environment);
   IntegratorSettings s;
   s.kind = kind;
   s.rtol = s.atol = tol;
   Integrator integrator(
       layout.size,
-      [&](double t, const double* y, double* ydot) { evaluate_rhs(model, data, {}, t, y, ydot); },
+      [&](double t, const double* y, double* ydot) {
+        evaluate_rhs(model, environment, data, workspace, t, y, ydot);
+      },
       s);
   VecX y(layout.size);
   long rhs = 0;
@@ -98,7 +93,7 @@ void BM_NewtonMatrix(benchmark::State& state) {
   s.rtol = std::pow(10.0, -static_cast<double>(state.range(2)));
   s.atol = std::pow(10.0, -static_cast<double>(state.range(3)));
   s.max_order = static_cast<int>(state.range(4));
-  Simulation sim(c.model, s, {}, c.contacts);
+  Simulation sim(c.model, test::environment(s, c.contacts));
   sim.excitation() = c.excitation;
   IntegratorStats stats;
   for (auto _ : state) {

@@ -984,12 +984,12 @@ PYBIND11_MODULE(_allmin, m) {
              s.atol = atol;
              s.fixed_step = fixed_step;
              s.max_step = max_step;
-             allmin::RhsOptions o;
-             o.muscles = muscles;
-             o.joint_limits = joint_limits;
-             const allmin::ContactModel c =
-                 contacts ? contacts_arg(*model, *contacts) : allmin::ContactModel{};
-             return std::make_unique<Simulation>(*model, s, o, c);
+             allmin::Environment e;
+             e.muscles = muscles;
+             e.joint_limits = joint_limits;
+             if (contacts) e.contacts = contacts_arg(*model, *contacts);
+             e.integrator = s;
+             return std::make_unique<Simulation>(*model, std::move(e));
            }),
            py::arg("model"), py::arg("integrator") = "cvode_bdf", py::arg("rtol") = 1e-6,
            py::arg("atol") = 1e-8, py::arg("fixed_step") = 1e-4, py::arg("max_step") = 0.0,

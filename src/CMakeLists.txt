@@ -28,6 +28,8 @@ add_library(allmin_lib
   controllers/reflex_controller.cpp
   controllers/controller_spec.cpp
   loads/prescribed_loads.cpp
+  simulation/environment.cpp
+  simulation/rest_state.cpp
   simulation/rhs.cpp
   simulation/integrator.cpp
   simulation/serial_vector_ops.cpp

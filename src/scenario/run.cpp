@@ -162,19 +162,22 @@ RunSummary run_scenario(const Model& model, const Scenario& scenario, const std:
     }
   }
 
-  const VehicleMotion vehicle(scenario.vehicle_motion, model.root_rotation, model.root_position);
-  RhsOptions options;
-  options.muscles = scenario.muscles;
-  options.joint_limits = scenario.joint_limits;
-  if (scenario.root_motion) options.root_motion = &vehicle;
-  if (!scenario.loads.empty()) options.loads = &scenario.loads;
-  Simulation sim(model, scenario.integrator, options, scenario.contacts);
+  Environment environment;
+  environment.muscles = scenario.muscles;
+  environment.joint_limits = scenario.joint_limits;
+  environment.contacts = scenario.contacts;
+  if (scenario.root_motion)
+    environment.root_motion.emplace(scenario.vehicle_motion, model.root_rotation,
+                                    model.root_position);
+  environment.loads = scenario.loads;
+  environment.controllers = scenario.controllers;
+  environment.integrator = scenario.integrator;
+  Simulation sim(model, std::move(environment));
   sim.set_stimulation_schedule([&scenario](double t, Eigen::VectorXd& u) {
     for (size_t m = 0; m < scenario.stimulation.size(); ++m)
       u[m] = scenario.stimulation[m].value(t);
   });
   sim.set_breakpoints(input_breakpoints(scenario));
-  for (const ControllerSpec& spec : scenario.controllers) sim.add_controller(make_controller(spec));
   const bool controlled = !scenario.controllers.empty();
   std::vector<EquilibriumStatus> statuses;
   const Eigen::VectorXd y0 = sim.rest_state(scenario.initial_q, scenario.initial_gamma, &statuses);

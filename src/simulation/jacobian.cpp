@@ -11,13 +11,15 @@
 
 namespace allmin {
 
-StructuredJacobian::StructuredJacobian(const Model& model, const RhsOptions& options)
+StructuredJacobian::StructuredJacobian(const Model& model, const Environment& environment,
+                                       Workspace& workspace)
     : model_(model),
-      options_(options),
-      layout_(state_layout(model, options)),
-      contact_scratch_(options.contacts ? *options.contacts : ContactModel{}) {
+      environment_(environment),
+      workspace_(workspace),
+      layout_(state_layout(model, environment)),
+      contact_scratch_(environment.contacts) {
   const int nm = model.nmuscle();
-  const int pairs = options.contacts ? static_cast<int>(options.contacts->pairs.size()) : 0;
+  const int pairs = static_cast<int>(environment.contacts.pairs.size());
   y_.resize(layout_.size);
   f0_.resize(layout_.size);
   f_.resize(layout_.size);
@@ -86,9 +88,9 @@ int StructuredJacobian::evaluate(Data& data, const RhsFunction& rhs,
     dlce0_ = data.muscle_dlce;
     dgamma0_ = data.muscle_dgamma;
     excitation0_ = data.muscle_excitation;  // after the controllers
-    const bool rerun_controllers = options_.controllers && open_loop;
+    const bool rerun_controllers = !workspace_.controllers.empty() && open_loop;
     if (rerun_controllers) open_loop(t, open_loop_excitation_);
-    if (options_.muscles) {
+    if (environment_.muscles) {
       // M^-1 (-dL_m/dq)^T: the skeleton's acceleration per newton of muscle m.
       for (int m = 0; m < nm; ++m) {
         skeleton_response_.col(m) = -data.muscle_moment_arm.row(m).transpose();
@@ -110,7 +112,7 @@ int StructuredJacobian::evaluate(Data& data, const RhsFunction& rhs,
       // open-loop u (the hybrid controller adds to it).
       if (rerun_controllers) {
         data.muscle_excitation = open_loop_excitation_;
-        options_.controllers->apply(model_, t, data);
+        workspace_.controllers.apply(model_, t, data);
       } else {
         data.muscle_excitation = excitation0_;
       }
@@ -120,7 +122,7 @@ int StructuredJacobian::evaluate(Data& data, const RhsFunction& rhs,
         const double inv_h = 1 / step_[m];
         J(layout_.lce + m, col) = (data.muscle_dlce[m] - dlce0_[m]) * inv_h;
         J(layout_.gamma + m, col) = (data.muscle_dgamma[m] - dgamma0_[m]) * inv_h;
-        if (options_.muscles) {
+        if (environment_.muscles) {
           J.block(layout_.qd, col, nv, 1) =
               skeleton_response_.col(m) * ((data.muscle_force[m] - force0_[m]) * inv_h);
         }
@@ -128,16 +130,16 @@ int StructuredJacobian::evaluate(Data& data, const RhsFunction& rhs,
     }
   }
 
-  if (options_.contacts && layout_.size > layout_.contact) {
+  if (environment_.has_contacts() && layout_.size > layout_.contact) {
     // Anchor columns: pair i's force and anchor rate depend on its own anchor only, so each
     // coordinate is perturbed for all pairs at once on the kinematics at y.
-    const ContactModel& contacts = *options_.contacts;
+    const ContactModel& contacts = environment_.contacts;
     const int pairs = static_cast<int>(contacts.pairs.size());
     const double* anchors0 = y + layout_.contact;
-    for (int i = 0; i < pairs; ++i) contact_force0_[i] = options_.contact_data->force[i];
+    for (int i = 0; i < pairs; ++i) contact_force0_[i] = workspace_.contact.force[i];
     anchor_rates0_ = f0_.segment(layout_.contact, 3 * pairs);
     applied_wrench0_ = data.body_applied_wrench;
-    contact_scratch_.sliding = options_.contact_data->sliding;  // the modes of the step
+    contact_scratch_.sliding = workspace_.contact.sliding;  // the modes of the step
     for (int axis = 0; axis < 3; ++axis) {
       anchors_ = Eigen::Map<const Eigen::VectorXd>(anchors0, 3 * pairs);
       for (int i = 0; i < pairs; ++i) {

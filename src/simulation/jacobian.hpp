@@ -23,6 +23,7 @@
 
 #include "contact/contact.hpp"
 #include "model/data.hpp"
+#include "simulation/environment.hpp"
 #include "simulation/integrator.hpp"
 #include "simulation/rhs.hpp"
 
@@ -30,9 +31,9 @@ namespace allmin {
 
 class StructuredJacobian {
  public:
-  // `options` as for evaluate_rhs (contacts, controllers); `model` and `options` must outlive
-  // this object, which reads `options` at every evaluation.
-  StructuredJacobian(const Model& model, const RhsOptions& options);
+  // `environment` and `workspace` as for evaluate_rhs; all three must outlive this object,
+  // which reads the workspace's friction modes and controllers at every evaluation.
+  StructuredJacobian(const Model& model, const Environment& environment, Workspace& workspace);
 
   // The state groups that couple only to q and qd: {l_CE_m, gamma_m} per muscle, the three
   // anchor coordinates per contact pair.
@@ -48,12 +49,12 @@ class StructuredJacobian {
 
   // J at (t, y) into `jacobian` (column-major, size x size). `rhs(t, y, ydot)` must be the
   // right-hand side with its inputs (stimulation, loads) at t, evaluating evaluate_rhs on
-  // `data`. With controllers in the options, `open_loop` lets the muscle columns re-run them
-  // from the open-loop u (a controller may add to it); without it, u is held at the value
-  // rhs left. `same_positions_rhs`, if given, is `rhs` through evaluate_rhs_same_positions:
-  // the qd columns then reuse the position stages of y (about half the cost of a full rhs).
-  // Leaves `data` at an arbitrary perturbed state. Returns the number of rhs calls (either
-  // kind).
+  // `data` and the workspace. With controllers in the workspace, `open_loop` lets the muscle
+  // columns re-run them from the open-loop u (a controller may add to it); without it, u is held at
+  // the value rhs left. `same_positions_rhs`, if given, is `rhs` through
+  // evaluate_rhs_same_positions: the qd columns then reuse the position stages of y (about half the
+  // cost of a full rhs). Leaves `data` at an arbitrary perturbed state. Returns the number of rhs
+  // calls (either kind).
   int evaluate(Data& data, const RhsFunction& rhs, const ExcitationFunction& open_loop, double t,
                const double* y, double* jacobian, const RhsFunction& same_positions_rhs = {});
 
@@ -63,7 +64,8 @@ class StructuredJacobian {
 
  private:
   const Model& model_;
-  const RhsOptions& options_;  // the caller's: controllers added later take part
+  const Environment& environment_;
+  Workspace& workspace_;  // the caller's: controllers added later take part
   StateLayout layout_;
   ContactData contact_scratch_;
   // Workspace (no allocation in evaluate).

@@ -17,31 +17,28 @@ namespace allmin {
 using ConstMap = Eigen::Map<const Eigen::VectorXd>;
 using Map = Eigen::Map<Eigen::VectorXd>;
 
-StateLayout state_layout(const Model& model, const RhsOptions& options) {
-  return StateLayout(model, options.contacts ? options.contacts->nstate() : 0);
-}
-
 namespace {
 
 // Kinematics, of the moving root frame first where prescribed; `positions` false keeps the
 // poses (they depend on q and t alone).
-void kinematics_stage(const Model& model, Data& data, const RhsOptions& options, double t,
+void kinematics_stage(const Model& model, const Environment& environment, Data& data, double t,
                       const ConstMap& q, const ConstMap& qd, bool positions) {
   if (positions) {
-    if (options.root_motion) options.root_motion->apply(t, data);
+    if (environment.root_motion) environment.root_motion->apply(t, data);
     kinematics_position(model, data, q);
   }
   kinematics_velocity(model, data, qd);
 }
 
 // The stages in order; `positions` false skips those that depend on q alone (and t).
-void evaluate_stages(const Model& model, Data& data, const RhsOptions& options, double t,
-                     const double* y, double* ydot, bool positions) {
-  const StateLayout layout = state_layout(model, options);
+void evaluate_stages(const Model& model, const Environment& environment, Data& data,
+                     Workspace& workspace, double t, const double* y, double* ydot,
+                     ControllerStage controllers, bool positions) {
+  const StateLayout layout = state_layout(model, environment);
   const ConstMap q(y + layout.q, model.nq), qd(y + layout.qd, model.nv);
   const int nm = model.nmuscle();
 
-  kinematics_stage(model, data, options, t, q, qd, positions);
+  kinematics_stage(model, environment, data, t, q, qd, positions);
 
   // Muscle paths and moment arms, then the muscles and their activation.
   VecX& tau = data.generalized_force;
@@ -53,9 +50,10 @@ void evaluate_stages(const Model& model, Data& data, const RhsOptions& options, 
     muscle_velocities(model, data, qd);
     muscle_forces(model, data);
     // Controllers need l_CE and dl_CE (muscle_forces) and set the u activation_rates reads.
-    if (options.controllers) options.controllers->apply(model, t, data);
+    if (controllers == ControllerStage::run && !workspace.controllers.empty())
+      workspace.controllers.apply(model, t, data);
     activation_rates(model, data);
-    if (options.muscles) {
+    if (environment.muscles) {
       muscle_generalized_forces(model, data);
       tau += data.muscle_generalized_force;
     }
@@ -64,16 +62,16 @@ void evaluate_stages(const Model& model, Data& data, const RhsOptions& options, 
   }
 
   // Joint limits (seed eq. 2).
-  if (options.joint_limits) {
+  if (environment.joint_limits) {
     joint_limit_forces(model, q, qd, data.joint_limit_force);
     tau += data.joint_limit_force;
   }
 
   // External loads, then contact (the anchors' rates come with it).
   data.body_applied_wrench = data.body_external_wrench;
-  if (options.loads) apply_prescribed_loads(model, data, *options.loads, t);
-  if (options.contacts) {
-    contact_forces(model, *options.contacts, data, *options.contact_data, y + layout.contact,
+  if (!environment.loads.empty()) apply_prescribed_loads(model, data, environment.loads, t);
+  if (environment.has_contacts()) {
+    contact_forces(model, environment.contacts, data, workspace.contact, y + layout.contact,
                    ydot + layout.contact);
   }
 
@@ -101,25 +99,28 @@ void evaluate_stages(const Model& model, Data& data, const RhsOptions& options, 
 
 }  // namespace
 
-void evaluate_rhs(const Model& model, Data& data, const RhsOptions& options, double t,
-                  const double* y, double* ydot) {
-  evaluate_stages(model, data, options, t, y, ydot, true);
+void evaluate_rhs(const Model& model, const Environment& environment, Data& data,
+                  Workspace& workspace, double t, const double* y, double* ydot,
+                  ControllerStage controllers) {
+  evaluate_stages(model, environment, data, workspace, t, y, ydot, controllers, true);
 }
 
-void evaluate_rhs_same_positions(const Model& model, Data& data, const RhsOptions& options,
-                                 double t, const double* y, double* ydot) {
-  evaluate_stages(model, data, options, t, y, ydot, false);
+void evaluate_rhs_same_positions(const Model& model, const Environment& environment, Data& data,
+                                 Workspace& workspace, double t, const double* y, double* ydot,
+                                 ControllerStage controllers) {
+  evaluate_stages(model, environment, data, workspace, t, y, ydot, controllers, false);
 }
 
-void evaluate_friction_switch_margins(const Model& model, Data& data, const RhsOptions& options,
-                                      double t, const double* y, double* anchor_rates, double* g) {
-  const StateLayout layout = state_layout(model, options);
-  kinematics_stage(model, data, options, t, ConstMap(y + layout.q, model.nq),
+void evaluate_friction_switch_margins(const Model& model, const Environment& environment,
+                                      Data& data, Workspace& workspace, double t, const double* y,
+                                      double* anchor_rates, double* g) {
+  const StateLayout layout = state_layout(model, environment);
+  kinematics_stage(model, environment, data, t, ConstMap(y + layout.q, model.nq),
                    ConstMap(y + layout.qd, model.nv), true);
   data.body_applied_wrench = data.body_external_wrench;  // contact_forces adds to it
-  contact_forces(model, *options.contacts, data, *options.contact_data, y + layout.contact,
+  contact_forces(model, environment.contacts, data, workspace.contact, y + layout.contact,
                  anchor_rates);
-  const std::vector<double>& margin = options.contact_data->switch_margin;
+  const std::vector<double>& margin = workspace.contact.switch_margin;
   std::copy(margin.begin(), margin.end(), g);
 }
 

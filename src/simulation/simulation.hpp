@@ -1,6 +1,7 @@
-// A running simulation of one model for users' own loops: the state, the stimulation, the
-// workspace and an integrator, stepped in time (C++ and Python stepping API). Contact,
-// controllers and scenario files build on this (simulation issue).
+// A running simulation of one model for users' own loops: the model and its compiled
+// environment (immutable), one workspace (the state, the stimulation, the friction modes, the
+// controllers) and Data, and an integrator, stepped in time (C++ and Python stepping API).
+// Scenario files build on this (simulation issue).
 #pragma once
 
 #include <Eigen/Core>
@@ -11,6 +12,7 @@
 #include "controllers/controller.hpp"
 #include "model/data.hpp"
 #include "muscles/equilibrium.hpp"
+#include "simulation/environment.hpp"
 #include "simulation/integrator.hpp"
 #include "simulation/jacobian.hpp"
 #include "simulation/rhs.hpp"
@@ -19,16 +21,15 @@ namespace allmin {
 
 class Simulation {
  public:
-  // `model` must outlive the simulation. The stimulation starts at 0 for every muscle.
-  // `contacts` (copied) adds contact pairs; options.contacts / contact_data are set from it.
-  // options.root_motion and options.loads, if set, must outlive the simulation.
-  explicit Simulation(const Model& model, const IntegratorSettings& settings = {},
-                      const RhsOptions& options = {}, const ContactModel& contacts = {});
+  // `model` must outlive the simulation. `environment` is compiled (compile_environment: throws
+  // std::invalid_argument on a bad contact entry) and kept; its controllers are added as by
+  // add_controller. The stimulation starts at 0 for every muscle.
+  explicit Simulation(const Model& model, Environment environment = {});
 
-  // A state at rest: posture q (nq entries), zero velocities, every muscle at calcium level
-  // gamma with its static-equilibrium CE length (equilibrium_lce_for_calcium), contact
-  // anchors at the contact points (a prescribed root at its pose at t = 0). `statuses`, if given,
-  // receives each muscle's equilibrium status.
+  // A state at rest (rest_state.hpp) in this simulation's environment: posture q (nq
+  // entries), zero velocities, every muscle at calcium level gamma with its static-equilibrium
+  // CE length, contact anchors at the contact points (a prescribed root at its pose at t = 0).
+  // `statuses`, if given, receives each muscle's equilibrium status.
   Eigen::VectorXd rest_state(const Eigen::Ref<const Eigen::VectorXd>& q, double gamma,
                              std::vector<EquilibriumStatus>* statuses = nullptr) const;
 
@@ -49,25 +50,25 @@ class Simulation {
   // std::invalid_argument.
   void set_breakpoints(std::vector<double> times);
 
-  double time() const { return time_; }
-  const Eigen::VectorXd& state() const { return y_; }
+  double time() const { return workspace_.time; }
+  const Eigen::VectorXd& state() const { return workspace_.y; }
   // The open-loop stimulation u of each muscle, held constant between steps (a change is a
   // jump the error control sees; reset() afterwards for a clean restart). Muscles with a
   // controller get its command instead (hybrid: on top of this); data().muscle_excitation
   // holds the u the muscles received at the current state.
-  Eigen::VectorXd& excitation() { return open_loop_; }
+  Eigen::VectorXd& excitation() { return workspace_.open_loop; }
   // Or a stimulation that varies in time: `schedule(t, u)` writes the open-loop u(t) before
   // every right-hand side (and at every returned state). Empty: the constant excitation().
   using Schedule = std::function<void(double t, Eigen::VectorXd& u)>;
   void set_stimulation_schedule(Schedule schedule) { schedule_ = std::move(schedule); }
-  // Adds a muscle-level controller (controllers/). Its delayed signals come from the accepted
-  // steps; the internal step is limited to the shortest positive delay so that t - delay
-  // always lies in the accepted history (a fixed step longer than it is an
+  // Adds a muscle-level controller (controllers/) to the workspace. Its delayed signals come from
+  // the accepted steps; the internal step is limited to the shortest positive delay so that t -
+  // delay always lies in the accepted history (a fixed step longer than it is an
   // std::invalid_argument). Lambdas left at their default take the l_CE of the state of the
   // first reset() after the controller was added; added after reset(), the simulation restarts
   // from its current state. Throws std::invalid_argument for a muscle already controlled.
   void add_controller(std::shared_ptr<Controller> controller);
-  const ControllerSet& controllers() const { return controllers_; }
+  const ControllerSet& controllers() const { return workspace_.controllers; }
   // Called after every accepted internal step with its time and state (e.g. to log steps or,
   // with integrator().weighted_local_errors(), to see which states limit them). Setting one
   // makes the integrator take single steps; an empty observer removes it.
@@ -75,13 +76,15 @@ class Simulation {
   void set_step_observer(StepObserver observer);
 
   const Model& model() const { return model_; }
+  const Environment& environment() const { return environment_; }
+  const Workspace& workspace() const { return workspace_; }
   Data& data() { return data_; }
   // The integrator's counts since reset(); rhs_evaluations includes the one per accepted step
   // that feeds the controllers' history.
   IntegratorStats stats() const;
   const Integrator& integrator() const { return integrator_; }
   const StateLayout& layout() const { return layout_; }
-  const ContactData& contact_data() const { return contact_data_; }
+  const ContactData& contact_data() const { return workspace_.contact; }
 
  private:
   void install_step_hook();
@@ -92,29 +95,26 @@ class Simulation {
   EventSupport friction_events();
 
   const Model& model_;
-  ContactModel contacts_;
-  ContactData contact_data_;
-  RhsOptions options_;
+  const Environment environment_;
+  Workspace workspace_;  // every mutable piece besides data_
   StateLayout layout_;
   Data data_;
   Integrator integrator_;
   StructuredJacobian jacobian_;
   Schedule schedule_;
   StepObserver step_observer_;
-  ControllerSet controllers_;
   double user_max_step_ = 0;      // the settings' max_step, before the delays limit it
   long history_evaluations_ = 0;  // right-hand sides of the step hook since reset()
-  Eigen::VectorXd open_loop_, y_, hook_ydot_, scratch_;
+  Eigen::VectorXd hook_ydot_, scratch_;
   Eigen::VectorXd event_anchor_rates_;  // scratch of the event functions
   std::vector<double> breakpoints_;     // sorted, unique, > 0
-  double time_ = 0;
   bool started_ = false;
 
   // The right-hand side at (t, y): the open-loop stimulation, then the stages (the
-  // controllers' only if `with_controllers`; l_CE and dl_CE do not depend on them).
+  // controllers' unless skipped; l_CE and dl_CE do not depend on them).
   // `same_positions`: y has the q of the last evaluation at t (evaluate_rhs_same_positions).
-  void evaluate(double t, const double* y, double* ydot, bool with_controllers = true,
-                bool same_positions = false);
+  void evaluate(double t, const double* y, double* ydot,
+                ControllerStage controllers = ControllerStage::run, bool same_positions = false);
 };
 
 }  // namespace allmin

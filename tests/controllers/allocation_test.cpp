@@ -34,7 +34,9 @@ namespace {
 TEST(ControllerAllocation, NoneInTheRightHandSideOrPerAcceptedStep) {
   const Model model = load_model(bundled_model_path());
   const StateLayout layout(model);
-  ControllerSet set;
+  const Environment environment;
+  Workspace workspace(model, environment);
+  ControllerSet& set = workspace.controllers;
   set.add(model, std::make_shared<LambdaController>(
                      std::vector<int>{model.muscle_id("EF_r"), model.muscle_id("EE_r")},
                      std::vector<LambdaParameters>{LambdaParameters{}}, 0.02, true));
@@ -47,10 +49,10 @@ TEST(ControllerAllocation, NoneInTheRightHandSideOrPerAcceptedStep) {
     y[layout.gamma + m] = 0.01;
   }
   data.muscle_excitation.setConstant(0.01);
-  evaluate_rhs(model, data, {}, 0.0, y.data(), ydot.data());
+  // l_CE and dl_CE at y, for the history's start (before it, the controllers cannot run).
+  evaluate_rhs(model, environment, data, workspace, 0.0, y.data(), ydot.data(),
+               ControllerStage::skip);
   set.start(model, 0, data);
-  RhsOptions options;
-  options.controllers = &set;
   // Fill the 25 ms window with 0.1 ms steps (the ring grows here), then count.
   double t = 0;
   VecX lce = y.segment(layout.lce, model.nmuscle()), dlce = VecX::Zero(model.nmuscle());
@@ -71,7 +73,7 @@ TEST(ControllerAllocation, NoneInTheRightHandSideOrPerAcceptedStep) {
   counting = true;
   for (int n = 0; n < 1000; ++n) {
     step();
-    evaluate_rhs(model, data, options, t + 5e-5, y.data(), ydot.data());
+    evaluate_rhs(model, environment, data, workspace, t + 5e-5, y.data(), ydot.data());
   }
   counting = false;
   EXPECT_EQ(allocations, 0);

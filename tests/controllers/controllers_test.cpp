@@ -83,7 +83,9 @@ TEST(Controllers, DelayedLambdaCommandEqualsTheLawOnTheDelayedRecord) {
     IntegratorSettings s;
     s.kind = kind;
     s.rtol = s.atol = tol;
-    Simulation sim(model, s);
+    Environment environment;
+    environment.integrator = s;
+    Simulation sim(model, environment);
     LambdaParameters gains;
     gains.kd = kd;
     auto controller = std::make_shared<LambdaController>(
@@ -165,9 +167,10 @@ TEST(Controllers, DelayedOutputIsTheUndelayedOutputShiftedByTheDelay) {
   const auto record = [&](double d) {
     IntegratorSettings s;
     s.rtol = s.atol = 1e-8;
-    RhsOptions options;
-    options.muscles = false;
-    Simulation sim(model, s, options);
+    Environment environment;
+    environment.muscles = false;
+    environment.integrator = s;
+    Simulation sim(model, environment);
     sim.add_controller(std::make_shared<FollowController>(EF_r, EE_r, d));
     sim.set_stimulation_schedule([&](double, VecX& u) {
       u.setConstant(0.01);
@@ -289,7 +292,9 @@ TEST(Controllers, BadControllersAreRejected) {
   IntegratorSettings fixed;
   fixed.kind = IntegratorKind::fixed_step;
   fixed.fixed_step = 1e-3;
-  Simulation fixed_sim(model, fixed);
+  Environment fixed_environment;
+  fixed_environment.integrator = fixed;
+  Simulation fixed_sim(model, fixed_environment);
   EXPECT_THROW(fixed_sim.add_controller(
                    std::make_shared<LambdaController>(std::vector<int>{0}, one, 5e-4, false)),
                std::invalid_argument);

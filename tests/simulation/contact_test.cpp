@@ -14,10 +14,13 @@
 #include "model/load_model.hpp"
 #include "multibody/root_motion.hpp"
 #include "simulation/simulation.hpp"
+#include "test_environment.hpp"
 #include "test_files.hpp"
 
 namespace allmin {
 namespace {
+
+using test::environment;
 
 constexpr double kMass = 2, kG = 9.81, kHalf = 0.08, kRadius = 0.01, kHalfHeight = 0.02;
 
@@ -70,7 +73,7 @@ TEST(Contact, SettlesAtThePenetrationThatCarriesTheWeight) {
   const Model model = block_model(0);
   IntegratorSettings s;
   s.rtol = s.atol = 1e-9;
-  Simulation sim(model, s, {}, floor_contacts(law));
+  Simulation sim(model, environment(s, floor_contacts(law)));
   sim.reset(0, resting_state(sim, 0));  // dropped from just touching
   sim.advance_to(2.0);
   const double expected = weight_penetration(law, kG);
@@ -89,7 +92,7 @@ double slide_on_incline(double slope, const ContactLaw& law, std::vector<char>& 
   const Model model = block_model(incline);
   IntegratorSettings s;
   s.rtol = s.atol = 1e-9;
-  Simulation sim(model, s, {}, floor_contacts(law));
+  Simulation sim(model, environment(s, floor_contacts(law)));
   sim.reset(0, resting_state(sim, weight_penetration(law, kG * std::cos(incline))));
   const double x0 = sim.state()[0];
   sim.advance_to(1.0);
@@ -157,7 +160,7 @@ TEST(Contact, EllipsoidsRestOnTheirLowestPoints) {
   }
   IntegratorSettings s;
   s.rtol = s.atol = 1e-9;
-  Simulation sim(model, s, {}, contacts);
+  Simulation sim(model, environment(s, contacts));
   VecX q = VecX::Zero(model.nq);
   q[2] = kHalfHeight + depth_below_center;  // just touching
   q[3] = 1;
@@ -209,13 +212,12 @@ std::vector<double> leg_swing(const Model& model, PlaneFrame frame, const Vec3& 
   VehicleMotion::Profile profile;
   profile.linear_acceleration = {a};
   profile.initial_velocity = v0;
-  const VehicleMotion vehicle(profile, model.root_rotation, model.root_position);
-  RhsOptions options;
-  options.root_motion = &vehicle;
   IntegratorSettings s;
   s.rtol = 1e-10;
   s.atol = 1e-12;
-  Simulation sim(model, s, options, c);
+  Environment e = environment(s, c);
+  e.root_motion.emplace(profile, model.root_rotation, model.root_position);
+  Simulation sim(model, std::move(e));
   VecX q(1);
   q << kLean;
   sim.reset(0, sim.rest_state(q, 0.0));
@@ -274,7 +276,7 @@ TEST(Contact, SlidingBlockSticksOnceAsItStops) {
   IntegratorSettings s;
   s.rtol = 1e-8;
   s.atol = 1e-10;
-  Simulation sim(model, s, {}, floor_contacts(law));
+  Simulation sim(model, environment(s, floor_contacts(law)));
   VecX y0 = resting_state(sim, weight_penetration(law, kG));
   const double v0 = 0.5;
   y0[model.nq] = v0;  // the root's linear velocity along x (root frame = world at identity)

@@ -12,6 +12,7 @@
 #include "muscles/equilibrium.hpp"
 #include "muscles/muscle_path.hpp"
 #include "simulation/integrator.hpp"
+#include "simulation/rest_state.hpp"
 #include "simulation/rhs.hpp"
 #include "test_files.hpp"
 
@@ -134,26 +135,22 @@ TEST(Integrator, StaticEquilibriumStaysPut) {
   const Model model = load_model(test::write_temp("no_gravity.yaml", text));
   const StateLayout layout(model);
   Data data(model);
-  VecX y0 = VecX::Zero(layout.size);
-  kinematics_position(model, data, y0.head(model.nq));
-  muscle_paths(model, data);
   const double gamma = 0.2;
+  std::vector<EquilibriumStatus> statuses;
+  const VecX y0 = rest_state(model, data, VecX::Zero(model.nq), gamma, &statuses);
   for (int m = 0; m < model.nmuscle(); ++m) {
-    const Equilibrium e = equilibrium_lce_for_calcium(model.muscle_constants[m], model.activation,
-                                                      data.muscle_length[m], gamma);
-    ASSERT_EQ(e.status, EquilibriumStatus::ok) << model.muscle_names[m];
-    y0[layout.lce + m] = e.l_CE;
-    y0[layout.gamma + m] = gamma;
+    ASSERT_EQ(statuses[m], EquilibriumStatus::ok) << model.muscle_names[m];
     data.muscle_excitation[m] = gamma;
   }
-  RhsOptions options;
-  options.muscles = false;
+  Environment environment;
+  environment.muscles = false;
+  Workspace workspace(model, environment);
   IntegratorSettings s;
   s.rtol = s.atol = 1e-10;
   Integrator integrator(
       layout.size,
       [&](double t, const double* y, double* ydot) {
-        evaluate_rhs(model, data, options, t, y, ydot);
+        evaluate_rhs(model, environment, data, workspace, t, y, ydot);
       },
       s, [&](int i) { return state_name(model, i); });
   integrator.reset(0, y0);
@@ -174,18 +171,12 @@ TEST(Integrator, ArmFlexionImplicitAndExplicitAgree) {
   const Model model = load_model(bundled_model_path());
   const StateLayout layout(model);
   Data setup(model);
-  VecX y0 = VecX::Zero(layout.size);
-  kinematics_position(model, setup, y0.head(model.nq));
-  muscle_paths(model, setup);
+  const VecX y0 = rest_state(model, setup, VecX::Zero(model.nq), 0.01);
   const int EF_r = model.muscle_id("EF_r"), elbow = model.dof_id("elbow_r_flex_ext");
-  for (int m = 0; m < model.nmuscle(); ++m) {
-    y0[layout.gamma + m] = 0.01;
-    y0[layout.lce + m] = equilibrium_lce_for_calcium(model.muscle_constants[m], model.activation,
-                                                     setup.muscle_length[m], 0.01)
-                             .l_CE;
-  }
+  const Environment environment;
   const auto run = [&](IntegratorKind kind, double tol) {
     Data data(model);
+    Workspace workspace(model, environment);
     for (int m = 0; m < model.nmuscle(); ++m) data.muscle_excitation[m] = m == EF_r ? 1.0 : 0.01;
     IntegratorSettings s;
     s.kind = kind;
@@ -193,7 +184,9 @@ TEST(Integrator, ArmFlexionImplicitAndExplicitAgree) {
     s.atol = tol;
     Integrator integrator(
         layout.size,
-        [&](double t, const double* y, double* ydot) { evaluate_rhs(model, data, {}, t, y, ydot); },
+        [&](double t, const double* y, double* ydot) {
+          evaluate_rhs(model, environment, data, workspace, t, y, ydot);
+        },
         s, [&](int i) { return state_name(model, i); });
     integrator.reset(0, y0);
     VecX y(layout.size);

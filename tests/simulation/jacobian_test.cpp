@@ -287,6 +287,14 @@ struct JacobianCase {
   double t = 0;
 };
 
+// The case's contacts and vehicle motion (the contacts as given: not compiled).
+Environment case_environment(const JacobianCase& c) {
+  Environment e;
+  e.contacts = c.contacts;
+  if (c.vehicle) e.root_motion = *c.vehicle;
+  return e;
+}
+
 // A state away from equilibrium: random velocities, stretched CE lengths, varied calcium and,
 // with contacts, the body pressed 4 mm into its seat and the anchors displaced.
 VecX perturbed_state(Simulation& sim, VecX y, std::mt19937& rng) {
@@ -318,7 +326,7 @@ std::vector<JacobianCase> jacobian_cases() {
     JacobianCase c{test::seated_occupant_model(), {}, {}, {}, 0};
     const VecX q = test::seated_posture(c.model);
     c.contacts = test::seated_contacts(c.model, q);
-    Simulation sim(c.model, {}, {}, c.contacts);
+    Simulation sim(c.model, test::environment({}, c.contacts));
     std::mt19937 rng(2);
     c.y = perturbed_state(sim, sim.rest_state(q, 0.2), rng);
     cases.push_back(std::move(c));
@@ -331,7 +339,7 @@ std::vector<JacobianCase> jacobian_cases() {
     JacobianCase c{loaded.model, loaded.scenario.contacts, {}, {}, 0.3};
     c.vehicle = std::make_shared<VehicleMotion>(loaded.scenario.vehicle_motion,
                                                 c.model.root_rotation, c.model.root_position);
-    Simulation sim(c.model, {}, {}, c.contacts);
+    Simulation sim(c.model, test::environment({}, c.contacts));
     std::mt19937 rng(3);
     VecX y = sim.rest_state(loaded.scenario.initial_q, 0.2);
     for (int i = sim.layout().contact; i < sim.layout().size; ++i) {
@@ -360,31 +368,29 @@ TEST(StructuredJacobian, MatchesDifferenceQuotients) {
     SCOPED_TRACE(c.contacts.pairs.empty() ? "arm model"
                  : c.vehicle              ? "braking"
                                           : "seated occupant");
-    RhsOptions options;
-    options.root_motion = c.vehicle.get();
-    ContactData contact_data(c.contacts);
-    if (!c.contacts.pairs.empty())
-      options.contacts = &c.contacts, options.contact_data = &contact_data;
+    const Environment environment = case_environment(c);
+    Workspace workspace(c.model, environment);
+    ContactData& contact_data = workspace.contact;
     // Every pair sticking, then every pair sliding (the friction modes are the caller's).
     for (const int sliding : {0, 1}) {
       if (sliding && c.contacts.pairs.empty()) continue;
       SCOPED_TRACE(sliding ? "sliding" : "sticking");
       std::fill(contact_data.sliding.begin(), contact_data.sliding.end(),
                 static_cast<char>(sliding));
-      const StateLayout layout = state_layout(c.model, options);
+      const StateLayout layout = state_layout(c.model, environment);
       const int n = layout.size;
       Data data(c.model);
       data.muscle_excitation.setConstant(0.4);
       const RhsFunction rhs = [&](double t, const double* y, double* ydot) {
-        evaluate_rhs(c.model, data, options, t, y, ydot);
+        evaluate_rhs(c.model, environment, data, workspace, t, y, ydot);
       };
-      StructuredJacobian structured(c.model, options);
+      StructuredJacobian structured(c.model, environment, workspace);
       Eigen::MatrixXd J(n, n);
       EXPECT_EQ(structured.evaluate(data, rhs, {}, c.t, c.y.data(), J.data()),
                 1 + c.model.nq + c.model.nv);
       if (!c.contacts.pairs.empty()) {
         // The case must exercise contact forces.
-        evaluate_rhs(c.model, data, options, c.t, c.y.data(), VecX(n).data());
+        evaluate_rhs(c.model, environment, data, workspace, c.t, c.y.data(), VecX(n).data());
         int touching = 0;
         for (double f : contact_data.normal_force) touching += f > 0;
         EXPECT_GE(touching, 4);
@@ -446,7 +452,7 @@ TEST(StructuredJacobian, SamePositionColumnsAreBitIdentical) {
     LoadedScenario loaded = load_scenario(test::write_temp("standing_free.yaml", text));
     ASSERT_EQ(loaded.model.root_mode, RootMode::free);
     JacobianCase c{loaded.model, loaded.scenario.contacts, {}, {}, 0.1};
-    Simulation sim(c.model, {}, {}, c.contacts);
+    Simulation sim(c.model, test::environment({}, c.contacts));
     std::mt19937 rng(5);
     c.y = perturbed_state(sim, sim.rest_state(loaded.scenario.initial_q, 0.2), rng);
     cases.push_back(std::move(c));
@@ -455,36 +461,32 @@ TEST(StructuredJacobian, SamePositionColumnsAreBitIdentical) {
     for (JacobianCase& c : cases) {
       SCOPED_TRACE(testing::Message() << "case with " << c.contacts.pairs.size() << " pairs, "
                                       << (with_controllers ? "controllers" : "no controllers"));
-      RhsOptions options;
-      options.root_motion = c.vehicle.get();
-      ContactData contact_data(c.contacts);
-      if (!c.contacts.pairs.empty())
-        options.contacts = &c.contacts, options.contact_data = &contact_data;
-      ControllerSet controllers;
+      const Environment environment = case_environment(c);
+      Workspace workspace(c.model, environment);
+      ControllerSet& controllers = workspace.controllers;
       if (with_controllers) {
         const std::vector<int> muscles = {0, c.model.nmuscle() - 1};
         std::vector<LambdaParameters> gains(2);
         for (size_t i = 0; i < 2; ++i) gains[i].lambda = 0.97 * c.y[c.model.nq + c.model.nv + i];
         controllers.add(c.model, std::make_shared<LambdaController>(muscles, gains, 0.0, true));
-        options.controllers = &controllers;
       }
-      const int n = state_layout(c.model, options).size;
+      const int n = state_layout(c.model, environment).size;
       ASSERT_EQ(n, c.y.size());
       Data data(c.model);
       const auto open_loop = [](double, Eigen::VectorXd& u) { u.setConstant(0.4); };
       const RhsFunction rhs = [&](double t, const double* y, double* ydot) {
         open_loop(t, data.muscle_excitation);
-        evaluate_rhs(c.model, data, options, t, y, ydot);
+        evaluate_rhs(c.model, environment, data, workspace, t, y, ydot);
       };
       const RhsFunction same_positions = [&](double t, const double* y, double* ydot) {
         open_loop(t, data.muscle_excitation);
-        evaluate_rhs_same_positions(c.model, data, options, t, y, ydot);
+        evaluate_rhs_same_positions(c.model, environment, data, workspace, t, y, ydot);
       };
       if (with_controllers) {
         rhs(c.t, c.y.data(), VecX(n).data());
         controllers.start(c.model, c.t, data);
       }
-      StructuredJacobian structured(c.model, options);
+      StructuredJacobian structured(c.model, environment, workspace);
       Eigen::MatrixXd whole(n, n), reused(n, n);
       const int calls = structured.evaluate(data, rhs, open_loop, c.t, c.y.data(), whole.data());
       EXPECT_EQ(
@@ -516,18 +518,15 @@ TEST(StructuredJacobian, SamePositionColumnsAreBitIdentical) {
 // CVODE's difference quotients are not exact there: the fallback's answer matches too.
 TEST(BlockSchurSolver, NewtonMatricesMatchDenseLu) {
   for (const JacobianCase& c : jacobian_cases()) {
-    RhsOptions options;
-    options.root_motion = c.vehicle.get();
-    ContactData contact_data(c.contacts);
-    if (!c.contacts.pairs.empty())
-      options.contacts = &c.contacts, options.contact_data = &contact_data;
-    const int n = state_layout(c.model, options).size;
+    const Environment environment = case_environment(c);
+    Workspace workspace(c.model, environment);
+    const int n = state_layout(c.model, environment).size;
     Data data(c.model);
     data.muscle_excitation.setConstant(0.4);
     const RhsFunction rhs = [&](double t, const double* y, double* ydot) {
-      evaluate_rhs(c.model, data, options, t, y, ydot);
+      evaluate_rhs(c.model, environment, data, workspace, t, y, ydot);
     };
-    StructuredJacobian structured(c.model, options);
+    StructuredJacobian structured(c.model, environment, workspace);
     const auto pairs = structured.kinematic_pairs();
     EXPECT_EQ(static_cast<int>(pairs.size()), c.model.njoint_coordinates());
     Eigen::MatrixXd J(n, n);
@@ -623,29 +622,29 @@ TEST(StructuredJacobian, MatchesDifferenceQuotientsWithControllers) {
   const std::vector<int> muscles = {model.muscle_id("EF_r"), model.muscle_id("EE_r")};
   // lambda below l_CE and dlambda at dl_CE: unsaturated commands at y0, whose derivatives
   // include both gains.
+  const Environment environment;
+  Workspace workspace(model, environment);
   Data plain(model);
   VecX rates(layout.size);
-  evaluate_rhs(model, plain, {}, 0, y0.data(), rates.data());
+  evaluate_rhs(model, environment, plain, workspace, 0, y0.data(), rates.data());
   std::vector<LambdaParameters> gains(muscles.size());
   for (size_t i = 0; i < muscles.size(); ++i) {
     gains[i].lambda = 0.97 * y0[layout.lce + muscles[i]];
     gains[i].dlambda = rates[layout.lce + muscles[i]];
   }
-  ControllerSet controllers;
+  ControllerSet& controllers = workspace.controllers;
   controllers.add(model, std::make_shared<LambdaController>(muscles, gains, 0.0, true));
-  RhsOptions options;
-  options.controllers = &controllers;
   Data data(model);
   const auto open_loop = [](double, Eigen::VectorXd& u) { u.setConstant(0.3); };
   const RhsFunction rhs = [&](double t, const double* y, double* ydot) {
     open_loop(t, data.muscle_excitation);
-    evaluate_rhs(model, data, options, t, y, ydot);
+    evaluate_rhs(model, environment, data, workspace, t, y, ydot);
   };
   const int n = layout.size;
   VecX f0(n), fp(n), fm(n), y = y0;
   rhs(0, y.data(), f0.data());
   controllers.start(model, 0, data);
-  StructuredJacobian structured(model, options);
+  StructuredJacobian structured(model, environment, workspace);
   Eigen::MatrixXd J(n, n);
   structured.evaluate(data, rhs, open_loop, 0, y0.data(), J.data());
   rhs(0, y.data(), f0.data());

@@ -37,12 +37,14 @@ TEST(Rhs, EqualsTheStagesCalledOneByOne) {
   const Model model = load_model(bundled_model_path());
   const StateLayout layout(model);
   Data data(model), check(model);
+  const Environment environment;
+  Workspace workspace(model, environment);
   std::mt19937 rng(31);
   for (int i = 0; i < 20; ++i) {
     const VecX y = random_y(model, rng);
     for (int m = 0; m < model.nmuscle(); ++m) data.muscle_excitation[m] = 0.03 * m;
     VecX ydot(layout.size);
-    evaluate_rhs(model, data, {}, 0, y.data(), ydot.data());
+    evaluate_rhs(model, environment, data, workspace, 0, y.data(), ydot.data());
 
     const VecX q = y.segment(layout.q, model.nq), qd = y.segment(layout.qd, model.nv);
     kinematics_position(model, check, q);
@@ -79,10 +81,12 @@ TEST(Rhs, FreeRootPositionDerivativesFollowTheKinematics) {
   ASSERT_EQ(model.root_nv(), 6);
   const StateLayout layout(model);
   Data data(model);
+  const Environment environment;
+  Workspace workspace(model, environment);
   for (int i = 0; i < 10; ++i) {
     const VecX y = random_y(model, rng);
     VecX ydot(layout.size);
-    evaluate_rhs(model, data, {}, 0, y.data(), ydot.data());
+    evaluate_rhs(model, environment, data, workspace, 0, y.data(), ydot.data());
     // Origin of the root body: its world velocity from the kinematics.
     const Vec3 origin = data.body_pose[model.root_body].p;
     const Vec3 v = point_velocity(data, model.root_body, origin);
@@ -127,14 +131,15 @@ TEST(Rhs, PrescribedLoadsActThroughTheirJacobians) {
   load.frame = Frame::body;
   load.force = PiecewiseLinear<Vec3>({0.0, 0.1}, {Vec3(0, 0, 0), Vec3(20, -10, 40)});
   load.torque = PiecewiseLinear<Vec3>({0.0, 0.1}, {Vec3(0, 0, 0), Vec3(1, 2, -3)});
-  const std::vector<PrescribedLoad> loads{load};
   const double t = 0.025;  // a quarter of the way up the ramps
-  RhsOptions with_loads;
-  with_loads.loads = &loads;
+  const Environment none;
+  Environment with_loads;
+  with_loads.loads = {load};
+  Workspace workspace(model, none);
   Data data(model);
   VecX plain(layout.size), loaded(layout.size);
-  evaluate_rhs(model, data, {}, t, y.data(), plain.data());
-  evaluate_rhs(model, data, with_loads, t, y.data(), loaded.data());
+  evaluate_rhs(model, none, data, workspace, t, y.data(), plain.data());
+  evaluate_rhs(model, with_loads, data, workspace, t, y.data(), loaded.data());
 
   Data check(model);
   const VecX q = y.segment(layout.q, model.nq);

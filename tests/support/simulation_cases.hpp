@@ -15,6 +15,7 @@
 #include "model/parse_model.hpp"
 #include "multibody/kinematics.hpp"
 #include "simulation/simulation.hpp"
+#include "test_environment.hpp"
 
 namespace allmin::test {
 
@@ -100,7 +101,7 @@ inline SimulationCase seated_occupant_case() {
   SimulationCase c{"seated occupant, 1 g", seated_occupant_model(), {}, {}, {}, 0.5};
   const VecX q = seated_posture(c.model);
   c.contacts = seated_contacts(c.model, q);
-  Simulation sim(c.model, {}, {}, c.contacts);
+  Simulation sim(c.model, environment({}, c.contacts));
   c.y0 = sim.rest_state(q, 0.01);
   c.excitation = VecX::Constant(c.model.nmuscle(), 0.01);
   return c;
@@ -110,7 +111,7 @@ inline SimulationCase seated_occupant_case() {
 // left out) and the integrator's counts.
 inline std::vector<VecX> run_case(const SimulationCase& c, const IntegratorSettings& settings,
                                   IntegratorStats* stats = nullptr) {
-  Simulation sim(c.model, settings, {}, c.contacts);
+  Simulation sim(c.model, environment(settings, c.contacts));
   sim.excitation() = c.excitation;
   sim.reset(0, c.y0);
   std::vector<VecX> q;
