@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include "multibody/applied_loads.hpp"
 #include "multibody/kinematics.hpp"
@@ -18,20 +19,34 @@ ContactData::ContactData(const ContactModel& contacts)
       point(contacts.pairs.size(), Vec3::Zero()),
       switch_margin(contacts.pairs.size(), 0.0) {}
 
+ContactError::ContactError(std::string list, std::size_t index, std::string field, std::string rule)
+    : std::invalid_argument(list + "[" + std::to_string(index) + "]." + field + ": " + rule),
+      list_(std::move(list)),
+      index_(index),
+      field_(std::move(field)),
+      rule_(std::move(rule)) {}
+
 namespace {
 
-[[noreturn]] void invalid(const std::string& where, double value, const std::string& rule) {
+struct Entry {
+  const char* list;
+  size_t index;
+  const char* field;
+};
+
+Entry entry(const char* list, size_t index, const char* field) {
+  return {list, index, field};
+}
+
+[[noreturn]] void invalid(const Entry& where, double value, const std::string& rule) {
   std::ostringstream message;
-  message << where << ": " << rule << ", got " << value;
-  throw std::invalid_argument(message.str());
+  message << rule << ", got " << value;
+  throw ContactError(where.list, where.index, where.field, message.str());
 }
 
 }  // namespace
 
 void validate_contacts(const Model& model, ContactModel& contacts) {
-  const auto entry = [](const char* list, size_t i, const char* field) {
-    return std::string(list) + "[" + std::to_string(i) + "]." + field;
-  };
   for (size_t i = 0; i < contacts.planes.size(); ++i) {
     ContactPlane& plane = contacts.planes[i];
     const double norm = plane.normal.norm();
@@ -41,8 +56,8 @@ void validate_contacts(const Model& model, ContactModel& contacts) {
       invalid(entry("planes", i, "point"), plane.point.norm(), "must be finite");
     plane.normal /= norm;
     if (plane.frame == PlaneFrame::vehicle && model.root_mode != RootMode::prescribed) {
-      throw std::invalid_argument(entry("planes", i, "frame") +
-                                  ": 'vehicle' needs a prescribed root (root mode prescribed)");
+      throw ContactError("planes", i, "frame",
+                         "'vehicle' needs a prescribed root (root mode prescribed)");
     }
   }
   for (size_t i = 0; i < contacts.spheres.size(); ++i) {

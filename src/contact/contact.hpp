@@ -28,6 +28,8 @@
 // mu_k F_n, which grows from 0).
 #pragma once
 
+#include <cstddef>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -80,9 +82,29 @@ struct ContactModel {
   int nstate() const { return 3 * static_cast<int>(pairs.size()); }  // anchors
 };
 
-// Checks a contact model against `model` and normalises the plane normals. Throws
-// std::invalid_argument naming the offending entry and field (e.g. "spheres[2].radius: must
-// be positive, got -0.01").
+// A broken contact rule, naming the entry (`list` "planes", "spheres" or "pairs", `index`) and
+// its `field`; what() is "<list>[<index>].<field>: <rule>, got <value>", `rule` the part after
+// the colon. Readers of contact descriptions (scenario files, Python dicts) catch it to point
+// at the entry in their own terms (a file's line).
+class ContactError : public std::invalid_argument {
+ public:
+  ContactError(std::string list, std::size_t index, std::string field, std::string rule);
+  const std::string& list() const { return list_; }
+  std::size_t index() const { return index_; }
+  const std::string& field() const { return field_; }
+  const std::string& rule() const { return rule_; }
+
+ private:
+  std::string list_;
+  std::size_t index_;
+  std::string field_, rule_;
+};
+
+// The contact rules, checked in this one place: against `model` (body ids, a vehicle plane
+// needs a prescribed root), the sphere and plane indices of the pairs, positive sizes and
+// stiffnesses, finite vectors, a rotation matrix for an ellipsoid, mu_kinetic <= mu_static.
+// Normalises the plane normals. Throws ContactError (e.g. "spheres[2].radius: must be
+// positive, got -0.01").
 void validate_contacts(const Model& model, ContactModel& contacts);
 
 // Per pair: the friction mode (an input, held between events), and the results of

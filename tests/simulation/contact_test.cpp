@@ -327,5 +327,38 @@ TEST(Contact, SlidingBlockSticksOnceAsItStops) {
   EXPECT_LT(dx, distance - 0.5 * s_k);
 }
 
+// The one check of the contact rules names the entry and field, in the message and as fields
+// (for readers that point at a file's line); the Simulation runs it on its environment.
+TEST(Contact, RulesAreCheckedOnceWithTheEntryNamed) {
+  const Model model = block_model(0);
+  ContactLaw law;
+  ContactModel bad = floor_contacts(law);
+  bad.spheres[2].radius = -0.01;
+  try {
+    validate_contacts(model, bad);
+    ADD_FAILURE() << "no ContactError";
+  } catch (const ContactError& e) {
+    EXPECT_EQ(e.list(), "spheres");
+    EXPECT_EQ(e.index(), 2u);
+    EXPECT_EQ(e.field(), "radius");
+    EXPECT_EQ(e.rule(), "must be positive, got -0.01");
+    EXPECT_STREQ(e.what(), "spheres[2].radius: must be positive, got -0.01");
+  }
+  law.mu_kinetic = 1.0;  // above mu_static 0.9
+  EXPECT_THROW(Simulation(model, environment({}, floor_contacts(law))), ContactError);
+  ContactModel vehicle = floor_contacts(ContactLaw{});
+  vehicle.planes[0].frame = PlaneFrame::vehicle;  // the block's root is free, not prescribed
+  try {
+    validate_contacts(model, vehicle);
+    ADD_FAILURE() << "no ContactError";
+  } catch (const ContactError& e) {
+    EXPECT_EQ(std::string(e.list()) + "." + e.field(), "planes.frame");
+  }
+  ContactModel good = floor_contacts(ContactLaw{});
+  good.planes[0].normal = Vec3(0, 0, 2);
+  validate_contacts(model, good);
+  EXPECT_EQ(good.planes[0].normal, Vec3::UnitZ());
+}
+
 }  // namespace
 }  // namespace allmin
