@@ -230,18 +230,17 @@ void bind_construction(SimulationClass& cls) {
                       bool joint_limits, std::optional<py::dict> contacts, long max_steps,
                       int max_order, int jacobian_interval, const std::string& jacobian,
                       const std::string& linear_solver, std::optional<Array> atol_per_state) {
-            allmin::RhsOptions o;
-            o.muscles = muscles;
-            o.joint_limits = joint_limits;
-            const allmin::ContactModel contact_model =
-                contacts ? contacts_arg(*model, *contacts) : allmin::ContactModel{};
-            // The state size: the layout of a simulation with these contacts.
-            const int size = Simulation(*model, {}, o, contact_model).layout().size;
-            const allmin::IntegratorSettings s = integrator_settings(
+            allmin::Environment environment;
+            environment.muscles = muscles;
+            environment.joint_limits = joint_limits;
+            if (contacts) environment.contacts = contacts_arg(*model, *contacts);
+            // The state size (for atol_per_state): the layout with these contacts.
+            const int size = allmin::state_layout(*model, environment).size;
+            environment.integrator = integrator_settings(
                 {integrator, jacobian, linear_solver, rtol, atol, fixed_step, max_step, max_steps,
                  max_order, jacobian_interval, std::move(atol_per_state)},
                 size);
-            return std::make_unique<Simulation>(*model, s, o, contact_model);
+            return std::make_unique<Simulation>(*model, std::move(environment));
           }),
           py::arg("model"), py::arg("integrator") = std::string(to_string(defaults.kind)),
           py::arg("rtol") = defaults.rtol, py::arg("atol") = defaults.atol,

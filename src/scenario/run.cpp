@@ -39,14 +39,29 @@ void show_progress(std::ostream& out, double t, double duration) {
       << std::setprecision(3) << t << " / " << duration << " s" << std::defaultfloat << std::flush;
 }
 
-// The scenario's inputs on the simulation: stimulation, knot times, controllers.
+// The scenario's environment of the model: what the simulation holds immutable beside it.
+Environment scenario_environment(const Model& model, const Scenario& scenario) {
+  Environment environment;
+  environment.muscles = scenario.muscles;
+  environment.joint_limits = scenario.joint_limits;
+  environment.contacts = scenario.contacts;
+  if (scenario.root_motion) {
+    environment.root_motion.emplace(scenario.vehicle_motion, model.root_rotation,
+                                    model.root_position);
+  }
+  environment.loads = scenario.loads;
+  environment.controllers = scenario.controllers;
+  environment.integrator = scenario.integrator;
+  return environment;
+}
+
+// The scenario's time-varying inputs on the simulation: stimulation and knot times.
 void configure(Simulation& sim, const Scenario& scenario) {
   sim.set_stimulation_schedule([&scenario](double t, Eigen::VectorXd& u) {
     for (size_t m = 0; m < scenario.stimulation.size(); ++m)
       u[m] = scenario.stimulation[m].value(t);
   });
   sim.set_breakpoints(input_breakpoints(scenario));
-  for (const ControllerSpec& spec : scenario.controllers) sim.add_controller(make_controller(spec));
 }
 
 // The rest state of the initial posture; every muscle must have a static equilibrium there.
@@ -69,13 +84,7 @@ RunSummary run_scenario(const Model& model, const Scenario& scenario, const std:
                         std::ostream* progress, RunTable* table,
                         const std::function<void(Simulation&)>& prepare) {
   ResultsWriter writer(out_dir, scenario.write_paths);
-  const VehicleMotion vehicle(scenario.vehicle_motion, model.root_rotation, model.root_position);
-  RhsOptions options;
-  options.muscles = scenario.muscles;
-  options.joint_limits = scenario.joint_limits;
-  if (scenario.root_motion) options.root_motion = &vehicle;
-  if (!scenario.loads.empty()) options.loads = &scenario.loads;
-  Simulation sim(model, scenario.integrator, options, scenario.contacts);
+  Simulation sim(model, scenario_environment(model, scenario));
   configure(sim, scenario);
   const Eigen::VectorXd y0 = initial_state(sim, model, scenario);
 

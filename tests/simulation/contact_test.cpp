@@ -14,10 +14,13 @@
 #include "model/load_model.hpp"
 #include "multibody/root_motion.hpp"
 #include "simulation/simulation.hpp"
+#include "test_environment.hpp"
 #include "test_files.hpp"
 
 namespace allmin {
 namespace {
+
+using test::environment;
 
 constexpr double kMass = 2, kG = 9.81, kHalf = 0.08, kRadius = 0.01, kHalfHeight = 0.02;
 
@@ -70,7 +73,7 @@ TEST(Contact, SettlesAtThePenetrationThatCarriesTheWeight) {
   const Model model = block_model(0);
   IntegratorSettings s;
   s.rtol = s.atol = 1e-9;
-  Simulation sim(model, s, {}, floor_contacts(law));
+  Simulation sim(model, environment(s, floor_contacts(law)));
   sim.reset(0, resting_state(sim, 0));  // dropped from just touching
   sim.advance_to(2.0);
   const double expected = weight_penetration(law, kG);
@@ -89,7 +92,7 @@ double slide_on_incline(double slope, const ContactLaw& law, std::vector<char>& 
   const Model model = block_model(incline);
   IntegratorSettings s;
   s.rtol = s.atol = 1e-9;
-  Simulation sim(model, s, {}, floor_contacts(law));
+  Simulation sim(model, environment(s, floor_contacts(law)));
   sim.reset(0, resting_state(sim, weight_penetration(law, kG * std::cos(incline))));
   const double x0 = sim.state()[0];
   sim.advance_to(1.0);
@@ -157,7 +160,7 @@ TEST(Contact, EllipsoidsRestOnTheirLowestPoints) {
   }
   IntegratorSettings s;
   s.rtol = s.atol = 1e-9;
-  Simulation sim(model, s, {}, contacts);
+  Simulation sim(model, environment(s, contacts));
   VecX q = VecX::Zero(model.nq);
   q[2] = kHalfHeight + depth_below_center;  // just touching
   q[3] = 1;
@@ -209,13 +212,12 @@ std::vector<double> leg_swing(const Model& model, PlaneFrame frame, const Vec3& 
   VehicleMotion::Profile profile;
   profile.linear_acceleration = {a};
   profile.initial_velocity = v0;
-  const VehicleMotion vehicle(profile, model.root_rotation, model.root_position);
-  RhsOptions options;
-  options.root_motion = &vehicle;
   IntegratorSettings s;
   s.rtol = 1e-10;
   s.atol = 1e-12;
-  Simulation sim(model, s, options, c);
+  Environment e = environment(s, c);
+  e.root_motion.emplace(profile, model.root_rotation, model.root_position);
+  Simulation sim(model, std::move(e));
   VecX q(1);
   q << kLean;
   sim.reset(0, sim.rest_state(q, 0.0));
@@ -274,7 +276,7 @@ TEST(Contact, SlidingBlockSticksOnceAsItStops) {
   IntegratorSettings s;
   s.rtol = 1e-8;
   s.atol = 1e-10;
-  Simulation sim(model, s, {}, floor_contacts(law));
+  Simulation sim(model, environment(s, floor_contacts(law)));
   VecX y0 = resting_state(sim, weight_penetration(law, kG));
   const double v0 = 0.5;
   y0[model.nq] = v0;  // the root's linear velocity along x (root frame = world at identity)
@@ -323,6 +325,39 @@ TEST(Contact, SlidingBlockSticksOnceAsItStops) {
   const double dx = sim.state()[0] - x0;
   EXPECT_GT(dx, distance - 2 * s_k);
   EXPECT_LT(dx, distance - 0.5 * s_k);
+}
+
+// The one check of the contact rules names the entry and field, in the message and as fields
+// (for readers that point at a file's line); the Simulation runs it on its environment.
+TEST(Contact, RulesAreCheckedOnceWithTheEntryNamed) {
+  const Model model = block_model(0);
+  ContactLaw law;
+  ContactModel bad = floor_contacts(law);
+  bad.spheres[2].radius = -0.01;
+  try {
+    validate_contacts(model, bad);
+    ADD_FAILURE() << "no ContactError";
+  } catch (const ContactError& e) {
+    EXPECT_EQ(e.list(), "spheres");
+    EXPECT_EQ(e.index(), 2u);
+    EXPECT_EQ(e.field(), "radius");
+    EXPECT_EQ(e.rule(), "must be positive, got -0.01");
+    EXPECT_STREQ(e.what(), "spheres[2].radius: must be positive, got -0.01");
+  }
+  law.mu_kinetic = 1.0;  // above mu_static 0.9
+  EXPECT_THROW(Simulation(model, environment({}, floor_contacts(law))), ContactError);
+  ContactModel vehicle = floor_contacts(ContactLaw{});
+  vehicle.planes[0].frame = PlaneFrame::vehicle;  // the block's root is free, not prescribed
+  try {
+    validate_contacts(model, vehicle);
+    ADD_FAILURE() << "no ContactError";
+  } catch (const ContactError& e) {
+    EXPECT_EQ(std::string(e.list()) + "." + e.field(), "planes.frame");
+  }
+  ContactModel good = floor_contacts(ContactLaw{});
+  good.planes[0].normal = Vec3(0, 0, 2);
+  validate_contacts(model, good);
+  EXPECT_EQ(good.planes[0].normal, Vec3::UnitZ());
 }
 
 }  // namespace
