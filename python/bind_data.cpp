@@ -56,13 +56,6 @@ py::array view(py::handle owner, std::vector<Eigen::Matrix<double, N, 1>>& rows)
               {static_cast<py::ssize_t>(sizeof(T)), kDouble});
 }
 
-// (n, 3, 3) stack of column-major 3x3 matrices.
-py::array view(py::handle owner, std::vector<allmin::Mat3>& mats) {
-  return view(owner, mats.empty() ? nullptr : mats[0].data(),
-              {static_cast<py::ssize_t>(mats.size()), 3, 3},
-              {static_cast<py::ssize_t>(sizeof(allmin::Mat3)), kDouble, 3 * kDouble});
-}
-
 // 0/1 flags (std::vector<char>) as a numpy bool array.
 py::array view(py::handle owner, std::vector<char>& flags) {
   static_assert(sizeof(char) == sizeof(bool));
@@ -117,10 +110,6 @@ void bind_data(py::module_& m) {
       .def_property_readonly("muscle_lce", &member<&Data::muscle_lce>)
       .def_property_readonly("muscle_gamma", &member<&Data::muscle_gamma>)
       .def_property_readonly("muscle_excitation", &member<&Data::muscle_excitation>);
-  // Constants derived from the model once.
-  data.def_property_readonly("body_principal_axes", &member<&Data::body_principal_axes>)
-      .def_property_readonly("body_principal_moments", &member<&Data::body_principal_moments>)
-      .def_property_readonly("body_principal_identity", &member<&Data::body_principal_identity>);
   // Position and velocity stages.
   data.def_property_readonly(
           "body_pose_R",

@@ -24,7 +24,7 @@ LAYERS = [
     "math", "model", "multibody", "joint_limits", "muscles", "contact", "loads", "controllers",
     "simulation",
     # io (allmin_io): model and scenario files, results, exports, viewer page, validation reports
-    "io", "model_file", "export", "validation", "scenario", "viewer",
+    "model_file", "io", "export", "validation", "scenario", "viewer",
     # programs
     "cli", "python",
 ]

@@ -12,7 +12,7 @@ using namespace scenario_yaml;
 using Names = std::map<std::string, int>;
 
 void read_planes(const yaml::Reader& reader, const YAML::Node& list, const std::string& field,
-                 const Model& model, ContactModel& contacts, Names& planes) {
+                 ContactModel& contacts, Names& planes) {
   reader.require_sequence(list, field);
   for (size_t i = 0; i < list.size(); ++i) {
     const std::string f = field + "[" + std::to_string(i) + "]";
@@ -21,17 +21,10 @@ void read_planes(const yaml::Reader& reader, const YAML::Node& list, const std::
     const YAML::Node name = e.required("name");
     plane.name = reader.name(name, e.field("name"));
     plane.point = reader.vec3(e.required("point"), e.field("point"));
-    const YAML::Node normal = e.required("normal");
-    plane.normal = reader.vec3(normal, e.field("normal"));
-    if (!(plane.normal.norm() > 0)) reader.fail(normal, e.field("normal"), "must be nonzero");
+    plane.normal = reader.vec3(e.required("normal"), e.field("normal"));
     if (const YAML::Node frame = present(e, "frame")) {
-      if (reader.choice(frame, e.field("frame"), {"world", "vehicle"}) == "vehicle") {
-        if (model.root_mode != RootMode::prescribed) {
-          reader.fail(frame, e.field("frame"),
-                      "'vehicle' needs a prescribed root (root: {mode: prescribed})");
-        }
+      if (reader.choice(frame, e.field("frame"), {"world", "vehicle"}) == "vehicle")
         plane.frame = PlaneFrame::vehicle;
-      }
     }
     if (!planes.emplace(plane.name, static_cast<int>(i)).second)
       reader.fail(name, e.field("name"), "duplicate plane name '" + plane.name + "'");
@@ -52,16 +45,13 @@ void read_spheres(const yaml::Reader& reader, const YAML::Node& list, const std:
     sphere.center = reader.vec3(e.required("center"), e.field("center"));
     if (e.has("radii")) {  // an ellipsoid
       if (e.has("radius")) reader.fail(e.loc(), f, "give either radius (a sphere) or radii");
-      const YAML::Node radii = e.required("radii");
-      sphere.radii = reader.vec3(radii, e.field("radii"));
-      if (!(sphere.radii.minCoeff() > 0))
-        reader.fail(radii, e.field("radii"), "must all be positive");
+      sphere.radii = reader.vec3(e.required("radii"), e.field("radii"));
       if (const YAML::Node rpy = present(e, "rpy")) {
         sphere.rotation = rotation_from_rpy(reader.vec3(rpy, e.field("rpy")) * kDegree);
       }
     } else {
       if (e.has("rpy")) reader.fail(e.loc(), e.field("rpy"), "only for an ellipsoid (radii)");
-      sphere.radius = reader.positive(e.required("radius"), e.field("radius"));
+      sphere.radius = reader.number(e.required("radius"), e.field("radius"));
     }
     if (!spheres.emplace(sphere.name, static_cast<int>(i)).second)
       reader.fail(name, e.field("name"), "duplicate sphere name '" + sphere.name + "'");
@@ -88,21 +78,16 @@ void read_pairs(const yaml::Reader& reader, const YAML::Node& list, const std::s
     pair.sphere = spheres[sphere_name];
     pair.plane = planes[plane_name];
     ContactLaw& law = pair.law;
-    const std::pair<const char*, double*> positive[] = {
+    const std::pair<const char*, double*> fields[] = {
         {"stiffness", &law.stiffness},
         {"exponent", &law.exponent},
+        {"dissipation", &law.dissipation},
+        {"mu_static", &law.mu_static},
+        {"mu_kinetic", &law.mu_kinetic},
         {"tangential_stiffness", &law.tangential_stiffness},
         {"tangential_damping", &law.tangential_damping}};
-    for (const auto& [key, target] : positive)
-      if (const YAML::Node v = present(e, key)) *target = reader.positive(v, e.field(key));
-    const std::pair<const char*, double*> non_negative[] = {{"dissipation", &law.dissipation},
-                                                            {"mu_static", &law.mu_static},
-                                                            {"mu_kinetic", &law.mu_kinetic}};
-    for (const auto& [key, target] : non_negative)
-      if (const YAML::Node v = present(e, key)) *target = reader.non_negative(v, e.field(key));
-    if (law.mu_kinetic > law.mu_static) {
-      reader.fail(e.loc(), f + ".mu_kinetic", "must not exceed mu_static");
-    }
+    for (const auto& [key, target] : fields)
+      if (const YAML::Node v = present(e, key)) *target = reader.number(v, e.field(key));
     contacts.pairs.push_back(pair);
   }
 }
@@ -114,12 +99,21 @@ ContactModel read_contacts(const yaml::Reader& reader, const YAML::Node& node, c
   ContactModel contacts;
   Names planes, spheres;
   if (const YAML::Node list = present(m, "planes"))
-    read_planes(reader, list, m.field("planes"), model, contacts, planes);
+    read_planes(reader, list, m.field("planes"), contacts, planes);
   if (const YAML::Node list = present(m, "spheres"))
     read_spheres(reader, list, m.field("spheres"), model, contacts, spheres);
   if (const YAML::Node list = present(m, "pairs"))
     read_pairs(reader, list, m.field("pairs"), contacts, planes, spheres);
-  validate_contacts(model, contacts);
+  try {
+    validate_contacts(model, contacts);  // the values' rules, in contact/ alone
+  } catch (const ContactError& e) {
+    // Reported at the entry's field where the file gives it, else at the entry.
+    const YAML::Node entry = node[e.list()][e.index()];
+    const YAML::Node value = entry[e.field()];
+    reader.fail(value ? value : entry,
+                "contacts." + e.list() + "[" + std::to_string(e.index()) + "]." + e.field(),
+                e.rule());
+  }
   return contacts;
 }
 

@@ -39,22 +39,6 @@ void show_progress(std::ostream& out, double t, double duration) {
       << std::setprecision(3) << t << " / " << duration << " s" << std::defaultfloat << std::flush;
 }
 
-// The scenario's environment of the model: what the simulation holds immutable beside it.
-Environment scenario_environment(const Model& model, const Scenario& scenario) {
-  Environment environment;
-  environment.muscles = scenario.muscles;
-  environment.joint_limits = scenario.joint_limits;
-  environment.contacts = scenario.contacts;
-  if (scenario.root_motion) {
-    environment.root_motion.emplace(scenario.vehicle_motion, model.root_rotation,
-                                    model.root_position);
-  }
-  environment.loads = scenario.loads;
-  environment.controllers = scenario.controllers;
-  environment.integrator = scenario.integrator;
-  return environment;
-}
-
 // The scenario's time-varying inputs on the simulation: stimulation and knot times.
 void configure(Simulation& sim, const Scenario& scenario) {
   sim.set_stimulation_schedule([&scenario](double t, Eigen::VectorXd& u) {
@@ -79,6 +63,21 @@ Eigen::VectorXd initial_state(Simulation& sim, const Model& model, const Scenari
 }
 
 }  // namespace
+
+Environment scenario_environment(const Model& model, const Scenario& scenario) {
+  Environment environment;
+  environment.muscles = scenario.muscles;
+  environment.joint_limits = scenario.joint_limits;
+  environment.contacts = scenario.contacts;
+  if (scenario.root_motion) {
+    environment.root_motion.emplace(scenario.vehicle_motion, model.root_rotation,
+                                    model.root_position);
+  }
+  environment.loads = scenario.loads;
+  environment.controllers = scenario.controllers;
+  environment.integrator = scenario.integrator;
+  return environment;
+}
 
 RunSummary run_scenario(const Model& model, const Scenario& scenario, const std::string& out_dir,
                         std::ostream* progress, RunTable* table,

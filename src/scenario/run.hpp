@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "scenario/scenario.hpp"
+#include "simulation/environment.hpp"
 #include "simulation/simulation.hpp"
 
 namespace allmin {
@@ -58,6 +59,10 @@ struct RunTable {
   std::vector<std::string> path_columns;  // outputs.paths
   std::vector<double> path_values;
 };
+
+// The scenario's environment of `model` (contacts, vehicle motion, loads, controllers,
+// integrator, force switches): what a Simulation of it holds immutable beside the model.
+Environment scenario_environment(const Model& model, const Scenario& scenario);
 
 // Runs `scenario`. With a non-empty `out_dir`, writes the results folder there; with `table`,
 // also keeps every output row in it. `progress`, if given, receives a one-line progress bar

@@ -66,7 +66,6 @@ def test_matrix_and_record_layouts(model):
     np.testing.assert_array_equal(model.data.mass_matrix, M)  # column-major Eigen storage
     assert model.data.mass_matrix[0, 1] == M[0, 1]
     assert model.data.body_applied_wrench.shape == (model.nbody, 6)
-    assert model.data.body_principal_axes.shape == (model.nbody, 3, 3)
     assert model.data.path_point_active.dtype == np.bool_
 
 

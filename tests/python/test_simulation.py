@@ -191,7 +191,7 @@ def test_ellipsoid_contacts_from_python(model):
 
 @pytest.mark.parametrize("change, message", [
     (lambda c: c["spheres"][0].update(body="nose"), "no body named 'nose'"),
-    (lambda c: c["spheres"][0].update(radii=[0.1, 0.1, 0.1]), "either radius or radii"),
+    (lambda c: c["spheres"][0].update(radii=[0.1, 0.1, 0.1]), r"give either radius \(a sphere\) or radii"),
     (lambda c: c["spheres"][0].update(rpy=[0, 0, 0]), "only for an ellipsoid"),
     (lambda c: c["spheres"][0].update(radius=-1), r"spheres\[0\]\.radius: must be positive"),
     (lambda c: c["pairs"][0].update(plane="wall"), "no plane named 'wall'"),
@@ -199,6 +199,9 @@ def test_ellipsoid_contacts_from_python(model):
     (lambda c: c["planes"][0].update(normal=[0, 0, 0]), r"planes\[0\]\.normal"),
     (lambda c: c["pairs"][0].update(stifness=1), "unknown key 'stifness'"),
     (lambda c: c.update(walls=[]), "unknown key 'walls'"),
+    # The scenario file's reader reads the dict: frame is a key, checked by the contact rules.
+    (lambda c: c["planes"][0].update(frame="vehicle"), r"planes\[0\]\.frame: 'vehicle' needs"),
+    (lambda c: c["planes"][0].update(frame="car"), r"planes\[0\]\.frame"),
 ])
 def test_contact_errors(model, change, message):
     c = _foot_contacts(model)

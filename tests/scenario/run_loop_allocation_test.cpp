@@ -38,7 +38,7 @@ TEST(RunLoopAllocation, NonePerRow) {
   ASSERT_TRUE(s.write_paths);
   ASSERT_FALSE(s.points.empty());
   ASSERT_FALSE(s.contacts.pairs.empty());
-  Simulation sim(model, s.integrator, {}, s.contacts);
+  Simulation sim(model, scenario_environment(model, s));
   sim.reset(0, sim.rest_state(s.initial_q, s.initial_gamma));
   const ResultsSchema schema = results_schema(model, s);
   ResultsWriter writer(testing::TempDir() + "/allocation_run", true);
