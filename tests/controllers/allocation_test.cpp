@@ -6,27 +6,11 @@
 #include <cstdlib>
 #include <new>
 
-#include "controllers/lambda_controller.hpp"
-#include "controllers/reflex_controller.hpp"
-#include "model/load_model.hpp"
-#include "simulation/rhs.hpp"
-
-namespace {
-bool counting = false;
-long allocations = 0;
-}  // namespace
-
-void* operator new(std::size_t size) {
-  if (counting) ++allocations;
-  if (void* p = std::malloc(size ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
+#include "allmin/controllers/lambda_controller.hpp"
+#include "allmin/controllers/reflex_controller.hpp"
+#include "allmin/model_file/load_model.hpp"
+#include "allmin/simulation/rhs.hpp"
+#include "counting_new.hpp"
 
 namespace allmin {
 namespace {

@@ -6,25 +6,9 @@
 #include <cstdlib>
 #include <new>
 
-#include "scenario/recorder.hpp"
-#include "scenario/results_writer.hpp"
-
-namespace {
-bool counting = false;
-long allocations = 0;
-}  // namespace
-
-void* operator new(std::size_t size) {
-  if (counting) ++allocations;
-  if (void* p = std::malloc(size ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
+#include "allmin/scenario/recorder.hpp"
+#include "allmin/scenario/results_writer.hpp"
+#include "counting_new.hpp"
 
 namespace allmin {
 namespace {
