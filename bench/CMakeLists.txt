@@ -6,7 +6,7 @@ find_library(MUJOCO_LIBRARY mujoco)
 
 add_executable(allmin_bench dynamics_bench.cpp muscles_bench.cpp simulation_bench.cpp
   scenario_bench.cpp passive_motion.cpp)
-target_link_libraries(allmin_bench PRIVATE allmin_lib benchmark::benchmark_main allmin_warnings)
+target_link_libraries(allmin_bench PRIVATE allmin_io benchmark::benchmark_main allmin_warnings)
 target_include_directories(allmin_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_compile_definitions(allmin_bench PRIVATE ALLMIN_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
   ALLMIN_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
@@ -31,7 +31,7 @@ endif()
 # reference (cached under the build folder) versus wall time, per integrator and tolerance.
 find_package(CLI11 REQUIRED)
 add_executable(allmin_accuracy_cost accuracy_cost.cpp)
-target_link_libraries(allmin_accuracy_cost PRIVATE allmin_lib CLI11::CLI11 allmin_warnings)
+target_link_libraries(allmin_accuracy_cost PRIVATE allmin_io CLI11::CLI11 allmin_warnings)
 target_compile_definitions(allmin_accuracy_cost PRIVATE
   ALLMIN_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios"
   ALLMIN_BENCH_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
@@ -40,7 +40,7 @@ target_compile_definitions(allmin_accuracy_cost PRIVATE
 # Scaling with muscles, DoFs and a batch of runs over threads (bench/README.md).
 find_package(Threads REQUIRED)
 add_executable(allmin_scaling_bench scaling_bench.cpp)
-target_link_libraries(allmin_scaling_bench PRIVATE allmin_lib benchmark::benchmark_main
+target_link_libraries(allmin_scaling_bench PRIVATE allmin_io benchmark::benchmark_main
   Threads::Threads allmin_warnings)
 target_include_directories(allmin_scaling_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_compile_definitions(allmin_scaling_bench PRIVATE

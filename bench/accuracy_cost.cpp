@@ -27,8 +27,8 @@
 #include <thread>
 #include <vector>
 
-#include "scenario/run.hpp"
-#include "scenario/scenario.hpp"
+#include "allmin/scenario/run.hpp"
+#include "allmin/scenario/scenario.hpp"
 
 namespace fs = std::filesystem;
 

@@ -6,9 +6,9 @@
 
 #include <Eigen/Core>
 
-#include "model/data.hpp"
-#include "scenario/run.hpp"
-#include "simulation/rest_state.hpp"
+#include "allmin/model/data.hpp"
+#include "allmin/scenario/run.hpp"
+#include "allmin/simulation/rest_state.hpp"
 
 namespace allmin::bench {
 

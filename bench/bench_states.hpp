@@ -5,7 +5,7 @@
 #include <random>
 #include <vector>
 
-#include "model/load_model.hpp"
+#include "allmin/model_file/load_model.hpp"
 #include "random_models.hpp"
 
 namespace allmin::bench {

@@ -1,8 +1,8 @@
 // Multibody stages on the bundled allmin model (20 DoFs, pelvis fixed).
 #include <benchmark/benchmark.h>
 
+#include "allmin/multibody/dynamics.hpp"
 #include "bench_states.hpp"
-#include "multibody/dynamics.hpp"
 
 namespace allmin::bench {
 namespace {

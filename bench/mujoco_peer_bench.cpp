@@ -25,10 +25,10 @@
 #include <stdexcept>
 #include <string>
 
+#include "allmin/export/mjcf_export.hpp"
+#include "allmin/simulation/simulation.hpp"
 #include "bench_states.hpp"
-#include "export/mjcf_export.hpp"
 #include "passive_motion.hpp"
-#include "simulation/simulation.hpp"
 
 namespace allmin::bench {
 namespace {

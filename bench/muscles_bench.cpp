@@ -5,11 +5,11 @@
 
 #include <random>
 
+#include "allmin/multibody/kinematics.hpp"
+#include "allmin/muscles/equilibrium.hpp"
+#include "allmin/muscles/muscle_forces.hpp"
+#include "allmin/muscles/muscle_path.hpp"
 #include "bench_states.hpp"
-#include "multibody/kinematics.hpp"
-#include "muscles/equilibrium.hpp"
-#include "muscles/muscle_forces.hpp"
-#include "muscles/muscle_path.hpp"
 
 namespace allmin::bench {
 namespace {

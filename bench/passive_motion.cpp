@@ -7,8 +7,8 @@
 #include <random>
 #include <utility>
 
+#include "allmin/multibody/dynamics.hpp"
 #include "bench_states.hpp"
-#include "multibody/dynamics.hpp"
 
 namespace allmin::bench {
 

@@ -15,8 +15,8 @@
 #include <string>
 #include <vector>
 
-#include "model/model.hpp"
-#include "simulation/integrator.hpp"
+#include "allmin/model/model.hpp"
+#include "allmin/simulation/integrator.hpp"
 
 namespace allmin::bench {
 

@@ -25,17 +25,17 @@
 #include <thread>
 #include <vector>
 
+#include "allmin/model_file/load_model.hpp"
+#include "allmin/model_file/parse_model.hpp"
+#include "allmin/multibody/kinematics.hpp"
+#include "allmin/muscles/equilibrium.hpp"
+#include "allmin/muscles/muscle_path.hpp"
+#include "allmin/scenario/run.hpp"
+#include "allmin/scenario/scenario.hpp"
+#include "allmin/simulation/rhs.hpp"
+#include "allmin/simulation/simulation.hpp"
 #include "bench_runs.hpp"
-#include "model/load_model.hpp"
-#include "model/parse_model.hpp"
-#include "multibody/kinematics.hpp"
-#include "muscles/equilibrium.hpp"
-#include "muscles/muscle_path.hpp"
 #include "random_models.hpp"
-#include "scenario/run.hpp"
-#include "scenario/scenario.hpp"
-#include "simulation/rhs.hpp"
-#include "simulation/simulation.hpp"
 
 namespace allmin::bench {
 namespace {

@@ -5,19 +5,19 @@
 #include <string>
 #include <vector>
 
+#include "allmin/contact/contact.hpp"
+#include "allmin/joint_limits/joint_limits.hpp"
+#include "allmin/loads/prescribed_loads.hpp"
+#include "allmin/multibody/dynamics.hpp"
+#include "allmin/multibody/kinematics.hpp"
+#include "allmin/multibody/root_motion.hpp"
+#include "allmin/muscles/muscle_forces.hpp"
+#include "allmin/muscles/muscle_path.hpp"
+#include "allmin/scenario/run.hpp"
+#include "allmin/simulation/block_schur_solver.hpp"
+#include "allmin/simulation/jacobian.hpp"
+#include "allmin/simulation/simulation.hpp"
 #include "bench_runs.hpp"
-#include "contact/contact.hpp"
-#include "joint_limits/joint_limits.hpp"
-#include "loads/prescribed_loads.hpp"
-#include "multibody/dynamics.hpp"
-#include "multibody/kinematics.hpp"
-#include "multibody/root_motion.hpp"
-#include "muscles/muscle_forces.hpp"
-#include "muscles/muscle_path.hpp"
-#include "scenario/run.hpp"
-#include "simulation/block_schur_solver.hpp"
-#include "simulation/jacobian.hpp"
-#include "simulation/simulation.hpp"
 
 namespace allmin::bench {
 namespace {

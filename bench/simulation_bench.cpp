@@ -1,11 +1,11 @@
 // The whole-model right-hand side and a short integration on the bundled model.
 #include <benchmark/benchmark.h>
 
+#include "allmin/simulation/integrator.hpp"
+#include "allmin/simulation/rhs.hpp"
+#include "allmin/simulation/simulation.hpp"
 #include "bench_runs.hpp"
 #include "bench_states.hpp"
-#include "simulation/integrator.hpp"
-#include "simulation/rhs.hpp"
-#include "simulation/simulation.hpp"
 #include "simulation_cases.hpp"
 
 namespace allmin::bench {

@@ -9,8 +9,8 @@
 #include <type_traits>
 #include <vector>
 
+#include "allmin/model/data.hpp"
 #include "binding.hpp"
-#include "model/data.hpp"
 
 namespace py = pybind11;
 using allmin::Data;

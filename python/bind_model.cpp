@@ -6,12 +6,12 @@
 #include <string>
 #include <vector>
 
+#include "allmin/joint_limits/joint_limits.hpp"
+#include "allmin/model/data.hpp"
+#include "allmin/model_file/load_model.hpp"
+#include "allmin/multibody/dynamics.hpp"
+#include "allmin/multibody/kinematics.hpp"
 #include "binding.hpp"
-#include "joint_limits/joint_limits.hpp"
-#include "model/data.hpp"
-#include "model/load_model.hpp"
-#include "multibody/dynamics.hpp"
-#include "multibody/kinematics.hpp"
 
 namespace py = pybind11;
 using allmin::Model;

@@ -5,14 +5,14 @@
 #include <string>
 #include <vector>
 
+#include "allmin/model/data.hpp"
+#include "allmin/model/muscle_parameters.hpp"
+#include "allmin/multibody/kinematics.hpp"
+#include "allmin/muscles/activation.hpp"
+#include "allmin/muscles/equilibrium.hpp"
+#include "allmin/muscles/mtu.hpp"
+#include "allmin/muscles/muscle_path.hpp"
 #include "binding.hpp"
-#include "model/data.hpp"
-#include "model/muscle_parameters.hpp"
-#include "multibody/kinematics.hpp"
-#include "muscles/activation.hpp"
-#include "muscles/equilibrium.hpp"
-#include "muscles/mtu.hpp"
-#include "muscles/muscle_path.hpp"
 
 namespace py = pybind11;
 using allmin::Model;

@@ -10,10 +10,10 @@
 #include <string>
 #include <vector>
 
+#include "allmin/model/model.hpp"
+#include "allmin/scenario/results_schema.hpp"
+#include "allmin/scenario/scenario.hpp"
 #include "binding.hpp"
-#include "model/model.hpp"
-#include "scenario/results_schema.hpp"
-#include "scenario/scenario.hpp"
 
 namespace py = pybind11;
 

@@ -6,12 +6,12 @@
 #include <string>
 #include <vector>
 
+#include "allmin/math/spatial.hpp"
+#include "allmin/scenario/results_writer.hpp"
+#include "allmin/scenario/run.hpp"
+#include "allmin/scenario/scenario.hpp"
+#include "allmin/scenario/sections.hpp"
 #include "binding.hpp"
-#include "math/spatial.hpp"
-#include "scenario/results_writer.hpp"
-#include "scenario/run.hpp"
-#include "scenario/scenario.hpp"
-#include "scenario/sections.hpp"
 
 namespace py = pybind11;
 using allmin::Model;

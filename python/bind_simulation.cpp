@@ -9,11 +9,11 @@
 #include <string>
 #include <vector>
 
+#include "allmin/controllers/lambda_controller.hpp"
+#include "allmin/controllers/reflex_controller.hpp"
+#include "allmin/simulation/simulation.hpp"
+#include "allmin/simulation/state.hpp"
 #include "binding.hpp"
-#include "controllers/lambda_controller.hpp"
-#include "controllers/reflex_controller.hpp"
-#include "simulation/simulation.hpp"
-#include "simulation/state.hpp"
 
 namespace py = pybind11;
 using allmin::Model;

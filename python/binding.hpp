@@ -15,9 +15,9 @@
 #include <utility>
 #include <vector>
 
-#include "contact/contact.hpp"
-#include "model/data.hpp"
-#include "model/model.hpp"
+#include "allmin/contact/contact.hpp"
+#include "allmin/model/data.hpp"
+#include "allmin/model/model.hpp"
 
 // One per file; module.cpp calls them in this order (Model first: the others extend it).
 void bind_model(pybind11::module_& m);

@@ -3,10 +3,10 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include "allmin/model_file/load_model.hpp"
+#include "allmin/simulation/integrator.hpp"
+#include "allmin/validation/report_json.hpp"
 #include "binding.hpp"
-#include "model/load_model.hpp"
-#include "simulation/integrator.hpp"
-#include "validation/report_json.hpp"
 
 namespace py = pybind11;
 using allmin::Model;

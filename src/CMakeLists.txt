@@ -1,14 +1,13 @@
-# The allmin library. Folders follow the seed's sections: model/ (section 4, model parameters,
-# and the model file loader, Model and Data), multibody/ (1), joint_limits/ (2),
-# muscles/ (3), simulation/ (eqs. 1-9 together: state, right-hand side,
-# integrators); math/ holds spatial algebra and small numeric helpers.
-add_library(allmin_lib
+# The allmin libraries, by layer (docs/architecture.md); every include points down.
+#
+# allmin_engine: the computation, no YAML and no files. Folders follow the seed's sections:
+# math/ (spatial algebra, numeric helpers), model/ (section 4: Model, Data, the muscle
+# parameter list), multibody/ (1), joint_limits/ (2), muscles/ (3), contact/, loads/,
+# controllers/, simulation/ (eqs. 1-9 together: environment, state, right-hand side,
+# integrators, the stepping Simulation).
+add_library(allmin_engine
   math/vector_math.cpp
   model/model.cpp
-  model/model_error.cpp
-  model/yaml_reader.cpp
-  model/parse_model.cpp
-  model/compile_model.cpp
   model/data.cpp
   multibody/kinematics.cpp
   multibody/dynamics.cpp
@@ -36,6 +35,39 @@ add_library(allmin_lib
   simulation/block_schur_solver.cpp
   simulation/jacobian.cpp
   simulation/simulation.cpp
+)
+# Public headers in include/allmin/<folder>/, the library's own in src/<folder>/.
+target_include_directories(allmin_engine PUBLIC ${PROJECT_SOURCE_DIR}/include
+                                         PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(allmin_engine PUBLIC Eigen3::Eigen PRIVATE Boost::headers allmin_warnings
+  SUNDIALS::cvode_shared SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared
+  SUNDIALS::sunlinsoldense_shared SUNDIALS::sunmatrixdense_shared)
+# glibc's vector math library (libmvec): four sin, cos or exp per call in the AVX2 build
+# (math/vector_math.cpp); without it the scalar libm calls are used.
+if(ALLMIN_HAVE_X86_64_V3)
+  find_library(ALLMIN_LIBMVEC mvec)
+  if(ALLMIN_LIBMVEC)
+    target_link_libraries(allmin_engine PRIVATE ${ALLMIN_LIBMVEC})
+    set_source_files_properties(math/vector_math.cpp PROPERTIES COMPILE_DEFINITIONS ALLMIN_USE_LIBMVEC)
+  endif()
+endif()
+# The integrators' vector kernels round exactly as SUNDIALS' own (no fused multiply-add), so
+# replacing them changes no result (simulation/serial_vector_ops.hpp).
+set_source_files_properties(simulation/serial_vector_ops.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+# Without AVX (no x86-64-v3), GCC warns that passing the muscle stage's four-lane vectors by
+# value changes the ABI; they never leave muscles/mtu_batch.cpp (internal linkage).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(muscles/mtu_batch.cpp PROPERTIES COMPILE_OPTIONS -Wno-psabi)
+endif()
+
+# allmin_io: files in and out. model_file/ (parse -> spec -> compile -> Model), io/ (CSV,
+# InputError), export/ (MJCF, OpenSim), validation/ (allmin validate), scenario/ (scenario
+# files, the run and its results folder), viewer/ (the HTML page).
+add_library(allmin_io
+  model_file/model_error.cpp
+  model_file/yaml_reader.cpp
+  model_file/parse_model.cpp
+  model_file/compile_model.cpp
   scenario/scenario.cpp
   scenario/section_helpers.cpp
   scenario/setup_sections.cpp
@@ -58,29 +90,11 @@ add_library(allmin_lib
   validation/validation_curves.cpp
   validation/report_json.cpp
 )
-set_target_properties(allmin_lib PROPERTIES OUTPUT_NAME allmin)
-target_include_directories(allmin_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(allmin_lib PUBLIC Eigen3::Eigen PRIVATE yaml-cpp Boost::headers nlohmann_json::nlohmann_json allmin_warnings
-  SUNDIALS::cvode_shared SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared
-  SUNDIALS::sunlinsoldense_shared SUNDIALS::sunmatrixdense_shared)
-# glibc's vector math library (libmvec): four sin, cos or exp per call in the AVX2 build
-# (math/vector_math.cpp); without it the scalar libm calls are used.
-if(ALLMIN_HAVE_X86_64_V3)
-  find_library(ALLMIN_LIBMVEC mvec)
-  if(ALLMIN_LIBMVEC)
-    target_link_libraries(allmin_lib PRIVATE ${ALLMIN_LIBMVEC})
-    set_source_files_properties(math/vector_math.cpp PROPERTIES COMPILE_DEFINITIONS ALLMIN_USE_LIBMVEC)
-  endif()
-endif()
-# The integrators' vector kernels round exactly as SUNDIALS' own (no fused multiply-add), so
-# replacing them changes no result (simulation/serial_vector_ops.hpp).
-set_source_files_properties(simulation/serial_vector_ops.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
-# Without AVX (no x86-64-v3), GCC warns that passing the muscle stage's four-lane vectors by
-# value changes the ABI; they never leave muscles/mtu_batch.cpp (internal linkage).
-if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  set_source_files_properties(muscles/mtu_batch.cpp PROPERTIES COMPILE_OPTIONS -Wno-psabi)
-endif()
-target_compile_definitions(allmin_lib PRIVATE
+target_include_directories(allmin_io PUBLIC ${PROJECT_SOURCE_DIR}/include
+                                     PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(allmin_io PUBLIC allmin_engine
+                                PRIVATE yaml-cpp nlohmann_json::nlohmann_json allmin_warnings)
+target_compile_definitions(allmin_io PRIVATE
   ALLMIN_SOURCE_MODEL_DIR="${ALLMIN_SOURCE_MODEL_DIR}"
   ALLMIN_INSTALL_MODEL_DIR="${ALLMIN_INSTALL_MODEL_DIR}")
 set_source_files_properties(viewer/viewer_page.cpp PROPERTIES
@@ -89,6 +103,8 @@ set_source_files_properties(viewer/viewer_page.cpp PROPERTIES
 add_executable(allmin_cli cli/main.cpp cli/info.cpp cli/mtu.cpp cli/muscles.cpp cli/simulate.cpp
   cli/view.cpp cli/plot.cpp cli/export.cpp cli/validate.cpp)
 set_target_properties(allmin_cli PROPERTIES OUTPUT_NAME allmin RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-target_link_libraries(allmin_cli PRIVATE allmin_lib CLI11::CLI11 nlohmann_json::nlohmann_json allmin_warnings)
+target_include_directories(allmin_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # cli/commands.hpp
+target_link_libraries(allmin_cli PRIVATE allmin_io CLI11::CLI11 nlohmann_json::nlohmann_json allmin_warnings)
 
-install(TARGETS allmin_cli allmin_lib)
+install(TARGETS allmin_cli allmin_engine allmin_io)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/allmin TYPE INCLUDE)

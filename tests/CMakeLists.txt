@@ -1,3 +1,6 @@
+# Tests may also see the libraries' own headers (src/<folder>/, e.g. serial_vector_ops.hpp).
+include_directories(${PROJECT_SOURCE_DIR}/src)
+
 add_subdirectory(model)
 add_subdirectory(multibody)
 add_subdirectory(muscles)

@@ -5,10 +5,10 @@
 #include <iostream>
 #include <stdexcept>
 
+#include "allmin/export/mjcf_export.hpp"
+#include "allmin/export/osim_export.hpp"
+#include "allmin/model_file/load_model.hpp"
 #include "cli/commands.hpp"
-#include "export/mjcf_export.hpp"
-#include "export/osim_export.hpp"
-#include "model/load_model.hpp"
 
 namespace allmin::cli {
 

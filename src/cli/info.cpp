@@ -5,8 +5,8 @@
 #include <numbers>
 #include <string>
 
+#include "allmin/model_file/load_model.hpp"
 #include "cli/commands.hpp"
-#include "model/load_model.hpp"
 
 namespace allmin::cli {
 namespace {

@@ -6,8 +6,8 @@
 #include <memory>
 #include <vector>
 
+#include "allmin/model_file/model_error.hpp"
 #include "cli/commands.hpp"
-#include "model/model_error.hpp"
 
 namespace allmin::cli {
 namespace {

@@ -18,11 +18,11 @@
 #include <system_error>
 #include <vector>
 
+#include "allmin/io/csv.hpp"
+#include "allmin/io/input_error.hpp"
+#include "allmin/model_file/load_model.hpp"
+#include "allmin/muscles/mtu.hpp"
 #include "cli/commands.hpp"
-#include "io/csv.hpp"
-#include "io/input_error.hpp"
-#include "model/load_model.hpp"
-#include "muscles/mtu.hpp"
 
 namespace allmin::cli {
 namespace {

@@ -16,13 +16,13 @@
 
 #include <Eigen/Geometry>
 
+#include "allmin/io/csv.hpp"
+#include "allmin/model/data.hpp"
+#include "allmin/model_file/edit_distance.hpp"
+#include "allmin/model_file/load_model.hpp"
+#include "allmin/multibody/kinematics.hpp"
+#include "allmin/muscles/muscle_path.hpp"
 #include "cli/commands.hpp"
-#include "io/csv.hpp"
-#include "model/data.hpp"
-#include "model/edit_distance.hpp"
-#include "model/load_model.hpp"
-#include "multibody/kinematics.hpp"
-#include "muscles/muscle_path.hpp"
 
 namespace allmin::cli {
 

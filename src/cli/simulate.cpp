@@ -6,8 +6,8 @@
 #include <iomanip>
 #include <iostream>
 
+#include "allmin/scenario/run.hpp"
 #include "cli/commands.hpp"
-#include "scenario/run.hpp"
 
 namespace allmin::cli {
 

@@ -18,10 +18,10 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "allmin/model_file/load_model.hpp"
+#include "allmin/validation/report_json.hpp"
+#include "allmin/validation/validation.hpp"
 #include "cli/commands.hpp"
-#include "model/load_model.hpp"
-#include "validation/report_json.hpp"
-#include "validation/validation.hpp"
 
 namespace allmin::cli {
 namespace {

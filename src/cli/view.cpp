@@ -3,8 +3,8 @@
 #include <iomanip>
 #include <iostream>
 
+#include "allmin/viewer/viewer_page.hpp"
 #include "cli/commands.hpp"
-#include "viewer/viewer_page.hpp"
 
 namespace allmin::cli {
 

@@ -1,13 +1,13 @@
-#include "contact/contact.hpp"
+#include "allmin/contact/contact.hpp"
 
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
 
-#include "multibody/applied_loads.hpp"
-#include "multibody/kinematics.hpp"
-#include "multibody/root_motion.hpp"
+#include "allmin/multibody/applied_loads.hpp"
+#include "allmin/multibody/kinematics.hpp"
+#include "allmin/multibody/root_motion.hpp"
 
 namespace allmin {
 

@@ -1,4 +1,4 @@
-#include "controllers/controller.hpp"
+#include "allmin/controllers/controller.hpp"
 
 #include <cmath>
 #include <stdexcept>

@@ -1,4 +1,4 @@
-#include "controllers/controller_spec.hpp"
+#include "allmin/controllers/controller_spec.hpp"
 
 namespace allmin {
 

@@ -1,4 +1,4 @@
-#include "controllers/delay_buffer.hpp"
+#include "allmin/controllers/delay_buffer.hpp"
 
 #include <algorithm>
 #include <stdexcept>

@@ -1,4 +1,4 @@
-#include "controllers/lambda_controller.hpp"
+#include "allmin/controllers/lambda_controller.hpp"
 
 #include <algorithm>
 #include <cmath>

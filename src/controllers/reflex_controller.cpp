@@ -1,4 +1,4 @@
-#include "controllers/reflex_controller.hpp"
+#include "allmin/controllers/reflex_controller.hpp"
 
 #include <cmath>
 #include <stdexcept>

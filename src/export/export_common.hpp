@@ -7,7 +7,7 @@
 #include <string>
 #include <string_view>
 
-#include "model/model.hpp"
+#include "allmin/model/model.hpp"
 
 namespace allmin::export_detail {
 

@@ -1,4 +1,4 @@
-#include "export/mjcf_export.hpp"
+#include "allmin/export/mjcf_export.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>

@@ -1,4 +1,4 @@
-#include "export/osim_export.hpp"
+#include "allmin/export/osim_export.hpp"
 
 #include <Eigen/Geometry>
 #include <cmath>
@@ -6,8 +6,8 @@
 #include <numbers>
 #include <sstream>
 
+#include "allmin/export/mjcf_export.hpp"
 #include "export/export_common.hpp"
-#include "export/mjcf_export.hpp"
 
 namespace allmin {
 

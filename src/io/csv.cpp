@@ -1,10 +1,10 @@
-#include "io/csv.hpp"
+#include "allmin/io/csv.hpp"
 
 #include <charconv>
 #include <cmath>
 #include <system_error>
 
-#include "io/input_error.hpp"
+#include "allmin/io/input_error.hpp"
 
 namespace allmin {
 

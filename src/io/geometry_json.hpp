@@ -5,8 +5,8 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
-#include "contact/contact.hpp"
-#include "math/spatial.hpp"
+#include "allmin/contact/contact.hpp"
+#include "allmin/math/spatial.hpp"
 
 namespace allmin {
 

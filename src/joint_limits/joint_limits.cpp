@@ -1,4 +1,4 @@
-#include "joint_limits/joint_limits.hpp"
+#include "allmin/joint_limits/joint_limits.hpp"
 
 #include <cassert>
 

@@ -1,4 +1,4 @@
-#include "loads/prescribed_loads.hpp"
+#include "allmin/loads/prescribed_loads.hpp"
 
 namespace allmin {
 

@@ -1,4 +1,4 @@
-#include "model/data.hpp"
+#include "allmin/model/data.hpp"
 
 namespace allmin {
 

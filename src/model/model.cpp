@@ -1,4 +1,4 @@
-#include "model/model.hpp"
+#include "allmin/model/model.hpp"
 
 #include <Eigen/Geometry>
 #include <algorithm>

@@ -10,10 +10,10 @@
 #include <numbers>
 #include <set>
 
-#include "model/load_model.hpp"
-#include "model/muscle_parameters.hpp"
-#include "model/parse_model.hpp"
-#include "muscles/mtu.hpp"
+#include "allmin/model/muscle_parameters.hpp"
+#include "allmin/model_file/load_model.hpp"
+#include "allmin/model_file/parse_model.hpp"
+#include "allmin/muscles/mtu.hpp"
 
 #ifndef ALLMIN_SOURCE_MODEL_DIR
 #define ALLMIN_SOURCE_MODEL_DIR ""

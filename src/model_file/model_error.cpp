@@ -1,4 +1,4 @@
-#include "model/model_error.hpp"
+#include "allmin/model_file/model_error.hpp"
 
 #include <sstream>
 

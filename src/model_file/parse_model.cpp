@@ -1,14 +1,14 @@
 // YAML model file -> ModelSpec. Checks syntax, keys, types, units and value signs; the
 // relations between objects (names, tree, paths) are checked by compile_model().
-#include "model/parse_model.hpp"
+#include "allmin/model_file/parse_model.hpp"
 
 #include <Eigen/Geometry>
 #include <cmath>
 #include <numbers>
 
-#include "math/spatial.hpp"
-#include "model/muscle_parameters.hpp"
-#include "model/yaml_reader.hpp"
+#include "allmin/math/spatial.hpp"
+#include "allmin/model/muscle_parameters.hpp"
+#include "allmin/model_file/yaml_reader.hpp"
 
 namespace allmin {
 namespace {

@@ -1,5 +1,5 @@
-#include "model/yaml_reader.hpp"
-#include "model/edit_distance.hpp"
+#include "allmin/model_file/yaml_reader.hpp"
+#include "allmin/model_file/edit_distance.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "multibody/applied_loads.hpp"
+#include "allmin/multibody/applied_loads.hpp"
 
 #include <cassert>
 

@@ -1,4 +1,4 @@
-#include "multibody/dynamics.hpp"
+#include "allmin/multibody/dynamics.hpp"
 
 #include <cassert>
 

@@ -1,4 +1,4 @@
-#include "multibody/kinematics.hpp"
+#include "allmin/multibody/kinematics.hpp"
 
 #include "math/vector_math.hpp"
 

@@ -1,6 +1,6 @@
-#include "multibody/root_motion.hpp"
+#include "allmin/multibody/root_motion.hpp"
 
-#include "multibody/kinematics.hpp"
+#include "allmin/multibody/kinematics.hpp"
 
 namespace allmin {
 

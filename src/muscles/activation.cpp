@@ -1,4 +1,4 @@
-#include "muscles/activation.hpp"
+#include "allmin/muscles/activation.hpp"
 
 #include <limits>
 

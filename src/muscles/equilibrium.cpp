@@ -1,9 +1,9 @@
-#include "muscles/equilibrium.hpp"
+#include "allmin/muscles/equilibrium.hpp"
 
 #include <boost/math/tools/roots.hpp>
 #include <cstdint>
 
-#include "muscles/activation.hpp"
+#include "allmin/muscles/activation.hpp"
 
 namespace allmin {
 

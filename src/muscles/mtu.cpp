@@ -1,4 +1,4 @@
-#include "muscles/mtu.hpp"
+#include "allmin/muscles/mtu.hpp"
 
 #include <cmath>
 

@@ -1,7 +1,7 @@
 #include "muscles/mtu_batch.hpp"
 
-#include "muscles/activation.hpp"
-#include "muscles/mtu_equations.hpp"
+#include "allmin/muscles/activation.hpp"
+#include "allmin/muscles/mtu_equations.hpp"
 
 #include <cmath>
 #include <cstring>

@@ -9,8 +9,8 @@
 // scalar code are optimised separately. tests/muscles/mtu_batch_test.cpp compares the two.
 #pragma once
 
-#include "model/model.hpp"
-#include "muscles/mtu.hpp"
+#include "allmin/model/model.hpp"
+#include "allmin/muscles/mtu.hpp"
 
 namespace allmin {
 

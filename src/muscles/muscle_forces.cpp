@@ -1,9 +1,9 @@
-#include "muscles/muscle_forces.hpp"
+#include "allmin/muscles/muscle_forces.hpp"
 
 #include "math/vector_math.hpp"
 
-#include "muscles/activation.hpp"
-#include "muscles/mtu.hpp"
+#include "allmin/muscles/activation.hpp"
+#include "allmin/muscles/mtu.hpp"
 #include "muscles/mtu_batch.hpp"
 
 namespace allmin {

@@ -1,4 +1,4 @@
-#include "muscles/muscle_path.hpp"
+#include "allmin/muscles/muscle_path.hpp"
 
 #include <algorithm>
 #include <boost/math/tools/roots.hpp>

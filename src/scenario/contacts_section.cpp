@@ -1,8 +1,8 @@
 // The scenario's `contacts:` and `loads:` sections (sections.hpp).
 #include <map>
 
+#include "allmin/scenario/sections.hpp"
 #include "scenario/section_helpers.hpp"
-#include "scenario/sections.hpp"
 
 namespace allmin {
 namespace {

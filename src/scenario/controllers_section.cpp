@@ -1,10 +1,10 @@
-#include "scenario/controllers_section.hpp"
+#include "allmin/scenario/controllers_section.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 
-#include "model/edit_distance.hpp"
+#include "allmin/model_file/edit_distance.hpp"
 
 namespace allmin {
 namespace {

@@ -1,11 +1,11 @@
-#include "scenario/recorder.hpp"
+#include "allmin/scenario/recorder.hpp"
 
 #include <Eigen/Geometry>
 #include <algorithm>
 
-#include "multibody/dynamics.hpp"
-#include "multibody/root_motion.hpp"
-#include "muscles/muscle_path.hpp"
+#include "allmin/multibody/dynamics.hpp"
+#include "allmin/multibody/root_motion.hpp"
+#include "allmin/muscles/muscle_path.hpp"
 
 namespace allmin {
 

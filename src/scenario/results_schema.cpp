@@ -1,10 +1,10 @@
-#include "scenario/results_schema.hpp"
+#include "allmin/scenario/results_schema.hpp"
 
 #include <sstream>
 #include <stdexcept>
 
-#include "scenario/scenario.hpp"
-#include "simulation/state.hpp"
+#include "allmin/scenario/scenario.hpp"
+#include "allmin/simulation/state.hpp"
 
 namespace allmin {
 namespace {

@@ -1,4 +1,4 @@
-#include "scenario/results_writer.hpp"
+#include "allmin/scenario/results_writer.hpp"
 
 #include "io/geometry_json.hpp"
 

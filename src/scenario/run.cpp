@@ -1,4 +1,4 @@
-#include "scenario/run.hpp"
+#include "allmin/scenario/run.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -6,10 +6,10 @@
 #include <iomanip>
 #include <stdexcept>
 
-#include "scenario/recorder.hpp"
-#include "scenario/results_schema.hpp"
-#include "scenario/results_writer.hpp"
-#include "simulation/simulation.hpp"
+#include "allmin/scenario/recorder.hpp"
+#include "allmin/scenario/results_schema.hpp"
+#include "allmin/scenario/results_writer.hpp"
+#include "allmin/simulation/simulation.hpp"
 
 namespace allmin {
 namespace {

@@ -1,10 +1,10 @@
-#include "scenario/scenario.hpp"
+#include "allmin/scenario/scenario.hpp"
 
-#include "model/load_model.hpp"
-#include "model/parse_model.hpp"
-#include "model/yaml_reader.hpp"
+#include "allmin/model_file/load_model.hpp"
+#include "allmin/model_file/parse_model.hpp"
+#include "allmin/model_file/yaml_reader.hpp"
+#include "allmin/scenario/sections.hpp"
 #include "scenario/section_helpers.hpp"
-#include "scenario/sections.hpp"
 
 namespace allmin {
 

@@ -8,9 +8,9 @@
 #include <string_view>
 #include <vector>
 
-#include "math/piecewise_linear.hpp"
-#include "model/model.hpp"
-#include "model/yaml_reader.hpp"
+#include "allmin/math/piecewise_linear.hpp"
+#include "allmin/model/model.hpp"
+#include "allmin/model_file/yaml_reader.hpp"
 
 namespace allmin::scenario_yaml {
 

@@ -6,9 +6,9 @@
 #include <map>
 #include <sstream>
 
-#include "model/load_model.hpp"
+#include "allmin/model_file/load_model.hpp"
+#include "allmin/scenario/sections.hpp"
 #include "scenario/section_helpers.hpp"
-#include "scenario/sections.hpp"
 
 namespace allmin {
 

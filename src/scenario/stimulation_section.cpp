@@ -3,9 +3,9 @@
 #include <filesystem>
 #include <fstream>
 
-#include "io/csv.hpp"
+#include "allmin/io/csv.hpp"
+#include "allmin/scenario/sections.hpp"
 #include "scenario/section_helpers.hpp"
-#include "scenario/sections.hpp"
 
 namespace allmin {
 namespace {

@@ -1,4 +1,4 @@
-#include "simulation/block_schur_solver.hpp"
+#include "allmin/simulation/block_schur_solver.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "simulation/environment.hpp"
+#include "allmin/simulation/environment.hpp"
 
 #include <utility>
 

@@ -1,4 +1,4 @@
-#include "simulation/integrator.hpp"
+#include "allmin/simulation/integrator.hpp"
 
 #include <arkode/arkode_erkstep.h>
 #include <cvode/cvode.h>
@@ -13,7 +13,7 @@
 #include <exception>
 #include <sstream>
 
-#include "simulation/block_schur_solver.hpp"
+#include "allmin/simulation/block_schur_solver.hpp"
 #include "simulation/serial_vector_ops.hpp"
 
 namespace allmin {

@@ -1,13 +1,13 @@
-#include "simulation/jacobian.hpp"
+#include "allmin/simulation/jacobian.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "controllers/controller.hpp"
-#include "multibody/applied_loads.hpp"
-#include "multibody/dynamics.hpp"
-#include "muscles/muscle_forces.hpp"
+#include "allmin/controllers/controller.hpp"
+#include "allmin/multibody/applied_loads.hpp"
+#include "allmin/multibody/dynamics.hpp"
+#include "allmin/muscles/muscle_forces.hpp"
 
 namespace allmin {
 

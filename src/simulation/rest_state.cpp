@@ -1,10 +1,10 @@
-#include "simulation/rest_state.hpp"
+#include "allmin/simulation/rest_state.hpp"
 
 #include <stdexcept>
 #include <string>
 
-#include "multibody/kinematics.hpp"
-#include "muscles/muscle_path.hpp"
+#include "allmin/multibody/kinematics.hpp"
+#include "allmin/muscles/muscle_path.hpp"
 
 namespace allmin {
 

@@ -1,16 +1,16 @@
-#include "simulation/rhs.hpp"
+#include "allmin/simulation/rhs.hpp"
 
 #include <Eigen/Geometry>
 #include <algorithm>
 
-#include "contact/contact.hpp"
-#include "controllers/controller.hpp"
-#include "joint_limits/joint_limits.hpp"
-#include "loads/prescribed_loads.hpp"
-#include "multibody/dynamics.hpp"
-#include "multibody/root_motion.hpp"
-#include "muscles/muscle_forces.hpp"
-#include "muscles/muscle_path.hpp"
+#include "allmin/contact/contact.hpp"
+#include "allmin/controllers/controller.hpp"
+#include "allmin/joint_limits/joint_limits.hpp"
+#include "allmin/loads/prescribed_loads.hpp"
+#include "allmin/multibody/dynamics.hpp"
+#include "allmin/multibody/root_motion.hpp"
+#include "allmin/muscles/muscle_forces.hpp"
+#include "allmin/muscles/muscle_path.hpp"
 
 namespace allmin {
 

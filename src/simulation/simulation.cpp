@@ -1,4 +1,4 @@
-#include "simulation/simulation.hpp"
+#include "allmin/simulation/simulation.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,8 +6,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "controllers/controller_spec.hpp"
-#include "simulation/rest_state.hpp"
+#include "allmin/controllers/controller_spec.hpp"
+#include "allmin/simulation/rest_state.hpp"
 
 namespace allmin {
 

@@ -1,4 +1,4 @@
-#include "validation/human_reference.hpp"
+#include "allmin/validation/human_reference.hpp"
 
 #include <array>
 #include <cmath>

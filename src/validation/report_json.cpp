@@ -1,4 +1,4 @@
-#include "validation/report_json.hpp"
+#include "allmin/validation/report_json.hpp"
 
 #include <cmath>
 

@@ -1,13 +1,13 @@
-#include "validation/validation.hpp"
+#include "allmin/validation/validation.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "joint_limits/joint_limits.hpp"
-#include "multibody/kinematics.hpp"
-#include "muscles/equilibrium.hpp"
-#include "muscles/muscle_path.hpp"
+#include "allmin/joint_limits/joint_limits.hpp"
+#include "allmin/multibody/kinematics.hpp"
+#include "allmin/muscles/equilibrium.hpp"
+#include "allmin/muscles/muscle_path.hpp"
 #include "validation/validation_common.hpp"
 
 namespace allmin::validation {

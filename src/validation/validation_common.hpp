@@ -11,7 +11,7 @@
 #include <utility>
 #include <vector>
 
-#include "validation/validation.hpp"
+#include "allmin/validation/validation.hpp"
 
 namespace allmin::validation::detail {
 

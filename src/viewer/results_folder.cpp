@@ -4,8 +4,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "io/csv.hpp"
-#include "io/input_error.hpp"
+#include "allmin/io/csv.hpp"
+#include "allmin/io/input_error.hpp"
 
 namespace allmin {
 namespace {

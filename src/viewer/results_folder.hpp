@@ -7,8 +7,8 @@
 #include <string_view>
 #include <vector>
 
-#include "contact/contact.hpp"
-#include "model/model.hpp"
+#include "allmin/contact/contact.hpp"
+#include "allmin/model/model.hpp"
 
 namespace allmin {
 

@@ -1,4 +1,4 @@
-#include "viewer/viewer_page.hpp"
+#include "allmin/viewer/viewer_page.hpp"
 
 #include <Eigen/Geometry>
 #include <cmath>
@@ -11,16 +11,16 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "allmin/io/input_error.hpp"
+#include "allmin/model/data.hpp"
+#include "allmin/model_file/load_model.hpp"
+#include "allmin/model_file/parse_model.hpp"
+#include "allmin/multibody/kinematics.hpp"
+#include "allmin/multibody/root_motion.hpp"
+#include "allmin/muscles/muscle_path.hpp"
+#include "allmin/scenario/results_schema.hpp"
+#include "allmin/simulation/state.hpp"
 #include "io/geometry_json.hpp"
-#include "io/input_error.hpp"
-#include "model/data.hpp"
-#include "model/load_model.hpp"
-#include "model/parse_model.hpp"
-#include "multibody/kinematics.hpp"
-#include "multibody/root_motion.hpp"
-#include "muscles/muscle_path.hpp"
-#include "scenario/results_schema.hpp"
-#include "simulation/state.hpp"
 #include "viewer/results_folder.hpp"
 
 #ifndef ALLMIN_VIEWER_BUILD_DIR

@@ -7,10 +7,10 @@
 #include <cmath>
 #include <numbers>
 
-#include "controllers/lambda_controller.hpp"
-#include "controllers/reflex_controller.hpp"
-#include "model/load_model.hpp"
-#include "simulation/simulation.hpp"
+#include "allmin/controllers/lambda_controller.hpp"
+#include "allmin/controllers/reflex_controller.hpp"
+#include "allmin/model_file/load_model.hpp"
+#include "allmin/simulation/simulation.hpp"
 
 namespace allmin {
 namespace {

@@ -6,7 +6,7 @@
 #include <numbers>
 #include <random>
 
-#include "controllers/delay_buffer.hpp"
+#include "allmin/controllers/delay_buffer.hpp"
 
 namespace allmin {
 namespace {

@@ -17,12 +17,12 @@
 #include <memory>
 #include <string>
 
-#include "export/mjcf_export.hpp"
-#include "joint_limits/joint_limits.hpp"
-#include "multibody/dynamics.hpp"
-#include "muscles/muscle_path.hpp"
+#include "allmin/export/mjcf_export.hpp"
+#include "allmin/joint_limits/joint_limits.hpp"
+#include "allmin/multibody/dynamics.hpp"
+#include "allmin/muscles/muscle_path.hpp"
+#include "allmin/simulation/integrator.hpp"
 #include "random_models.hpp"
-#include "simulation/integrator.hpp"
 
 namespace allmin {
 namespace {

@@ -18,9 +18,9 @@
 #include <string>
 #include <vector>
 
-#include "export/osim_export.hpp"
-#include "multibody/dynamics.hpp"
-#include "muscles/muscle_path.hpp"
+#include "allmin/export/osim_export.hpp"
+#include "allmin/multibody/dynamics.hpp"
+#include "allmin/muscles/muscle_path.hpp"
 #include "random_models.hpp"
 
 namespace allmin {

@@ -7,7 +7,7 @@ add_executable(model_tests
   bundled_model_test.cpp
   muscle_parameters_test.cpp
 )
-target_link_libraries(model_tests PRIVATE allmin_lib GTest::gtest_main allmin_warnings)
+target_link_libraries(model_tests PRIVATE allmin_io GTest::gtest_main allmin_warnings)
 target_include_directories(model_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_compile_definitions(model_tests PRIVATE
   ALLMIN_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"

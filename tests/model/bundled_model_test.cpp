@@ -6,7 +6,7 @@
 #include <map>
 #include <numbers>
 
-#include "model/load_model.hpp"
+#include "allmin/model_file/load_model.hpp"
 
 namespace allmin {
 namespace {

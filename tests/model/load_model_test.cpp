@@ -4,7 +4,7 @@
 
 #include <numbers>
 
-#include "model/load_model.hpp"
+#include "allmin/model_file/load_model.hpp"
 #include "test_files.hpp"
 
 namespace allmin {

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "model/model_spec.hpp"
-#include "model/muscle_parameters.hpp"
+#include "allmin/model/muscle_parameters.hpp"
+#include "allmin/model_file/model_spec.hpp"
 
 namespace allmin {
 namespace {

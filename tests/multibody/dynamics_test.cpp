@@ -6,9 +6,9 @@
 
 #include <Eigen/Cholesky>
 
-#include "multibody/applied_loads.hpp"
-#include "multibody/dynamics.hpp"
-#include "multibody/root_motion.hpp"
+#include "allmin/multibody/applied_loads.hpp"
+#include "allmin/multibody/dynamics.hpp"
+#include "allmin/multibody/root_motion.hpp"
 #include "random_models.hpp"
 
 namespace allmin {

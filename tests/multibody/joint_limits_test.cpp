@@ -1,8 +1,8 @@
 // Seed eq. 2 and its sign in the equation of motion.
 #include <gtest/gtest.h>
 
-#include "joint_limits/joint_limits.hpp"
-#include "model/load_model.hpp"
+#include "allmin/joint_limits/joint_limits.hpp"
+#include "allmin/model_file/load_model.hpp"
 #include "test_files.hpp"
 
 namespace allmin {

@@ -4,7 +4,7 @@
 
 #include <numbers>
 
-#include "multibody/kinematics.hpp"
+#include "allmin/multibody/kinematics.hpp"
 #include "random_models.hpp"
 
 namespace allmin {

@@ -2,8 +2,8 @@
 // frame's twist and acceleration against finite differences of its pose.
 #include <gtest/gtest.h>
 
-#include "model/load_model.hpp"
-#include "multibody/root_motion.hpp"
+#include "allmin/model_file/load_model.hpp"
+#include "allmin/multibody/root_motion.hpp"
 
 namespace allmin {
 namespace {

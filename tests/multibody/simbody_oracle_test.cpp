@@ -5,7 +5,7 @@
 // condition of M for the accelerations) separates them.
 #include <gtest/gtest.h>
 
-#include "multibody/dynamics.hpp"
+#include "allmin/multibody/dynamics.hpp"
 #include "random_models.hpp"
 #include "simbody_tree.hpp"
 

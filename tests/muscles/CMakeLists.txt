@@ -10,7 +10,7 @@ add_executable(muscle_tests
   muscle_path_test.cpp
   vector_math_test.cpp
 )
-target_link_libraries(muscle_tests PRIVATE allmin_lib GTest::gtest_main allmin_warnings)
+target_link_libraries(muscle_tests PRIVATE allmin_io GTest::gtest_main allmin_warnings)
 target_include_directories(muscle_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_compile_definitions(muscle_tests PRIVATE ${ALLMIN_TEST_DEFINITIONS})
 gtest_discover_tests(muscle_tests DISCOVERY_TIMEOUT 30)

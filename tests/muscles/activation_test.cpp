@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "muscles/activation.hpp"
+#include "allmin/muscles/activation.hpp"
 
 namespace allmin {
 namespace {

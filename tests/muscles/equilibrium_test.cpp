@@ -2,9 +2,9 @@
 // longest such length; the slack and no-equilibrium cases are reported.
 #include <gtest/gtest.h>
 
-#include "model/load_model.hpp"
-#include "muscles/activation.hpp"
-#include "muscles/equilibrium.hpp"
+#include "allmin/model_file/load_model.hpp"
+#include "allmin/muscles/activation.hpp"
+#include "allmin/muscles/equilibrium.hpp"
 
 namespace allmin {
 namespace {

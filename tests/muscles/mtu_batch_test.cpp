@@ -15,12 +15,12 @@
 #include <cmath>
 #include <random>
 
-#include "model/data.hpp"
-#include "model/load_model.hpp"
-#include "muscles/activation.hpp"
-#include "muscles/mtu.hpp"
+#include "allmin/model/data.hpp"
+#include "allmin/model_file/load_model.hpp"
+#include "allmin/muscles/activation.hpp"
+#include "allmin/muscles/mtu.hpp"
+#include "allmin/muscles/muscle_forces.hpp"
 #include "muscles/mtu_batch.hpp"
-#include "muscles/muscle_forces.hpp"
 
 namespace allmin {
 namespace {

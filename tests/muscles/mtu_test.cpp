@@ -6,8 +6,8 @@
 #include <cmath>
 #include <random>
 
-#include "model/load_model.hpp"
-#include "muscles/mtu.hpp"
+#include "allmin/model_file/load_model.hpp"
+#include "allmin/muscles/mtu.hpp"
 
 namespace allmin {
 namespace {

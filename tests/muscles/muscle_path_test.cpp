@@ -10,9 +10,9 @@
 #include <numbers>
 #include <random>
 
-#include "model/load_model.hpp"
-#include "multibody/kinematics.hpp"
-#include "muscles/muscle_path.hpp"
+#include "allmin/model_file/load_model.hpp"
+#include "allmin/multibody/kinematics.hpp"
+#include "allmin/muscles/muscle_path.hpp"
 #include "test_files.hpp"
 
 namespace allmin {

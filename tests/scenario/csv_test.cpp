@@ -1,11 +1,11 @@
 // The one CSV reader's rules (io/csv.hpp) and its errors' file, line, column and field.
-#include "io/csv.hpp"
+#include "allmin/io/csv.hpp"
 
 #include <gtest/gtest.h>
 
 #include <sstream>
 
-#include "io/input_error.hpp"
+#include "allmin/io/input_error.hpp"
 
 namespace allmin {
 namespace {

@@ -1,14 +1,14 @@
 // results_schema names every column of a run once: the written results.csv header, the
 // in-memory table and the groups agree, and the groups map to their prefixes and back.
-#include "scenario/results_schema.hpp"
+#include "allmin/scenario/results_schema.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <fstream>
 
-#include "scenario/run.hpp"
-#include "scenario/scenario.hpp"
+#include "allmin/scenario/run.hpp"
+#include "allmin/scenario/scenario.hpp"
 #include "test_files.hpp"
 
 namespace allmin {

@@ -1,11 +1,11 @@
 // The scenario's section readers (scenario/sections.hpp) read a section from a YAML node of
 // any origin (here built in memory, as the Python binding's dicts will be), with the errors of
 // a scenario file.
-#include "scenario/sections.hpp"
+#include "allmin/scenario/sections.hpp"
 
 #include <gtest/gtest.h>
 
-#include "model/load_model.hpp"
+#include "allmin/model_file/load_model.hpp"
 
 namespace allmin {
 namespace {

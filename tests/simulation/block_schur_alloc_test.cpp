@@ -10,7 +10,7 @@
 #include <random>
 #include <vector>
 
-#include "simulation/block_schur_solver.hpp"
+#include "allmin/simulation/block_schur_solver.hpp"
 
 extern "C" {
 void* __libc_malloc(size_t size);

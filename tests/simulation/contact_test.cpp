@@ -10,10 +10,10 @@
 #include <sstream>
 #include <vector>
 
-#include "contact/contact.hpp"
-#include "model/load_model.hpp"
-#include "multibody/root_motion.hpp"
-#include "simulation/simulation.hpp"
+#include "allmin/contact/contact.hpp"
+#include "allmin/model_file/load_model.hpp"
+#include "allmin/multibody/root_motion.hpp"
+#include "allmin/simulation/simulation.hpp"
 #include "test_environment.hpp"
 #include "test_files.hpp"
 

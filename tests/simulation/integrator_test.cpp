@@ -7,13 +7,13 @@
 #include <cstdio>
 #include <vector>
 
-#include "model/load_model.hpp"
-#include "multibody/kinematics.hpp"
-#include "muscles/equilibrium.hpp"
-#include "muscles/muscle_path.hpp"
-#include "simulation/integrator.hpp"
-#include "simulation/rest_state.hpp"
-#include "simulation/rhs.hpp"
+#include "allmin/model_file/load_model.hpp"
+#include "allmin/multibody/kinematics.hpp"
+#include "allmin/muscles/equilibrium.hpp"
+#include "allmin/muscles/muscle_path.hpp"
+#include "allmin/simulation/integrator.hpp"
+#include "allmin/simulation/rest_state.hpp"
+#include "allmin/simulation/rhs.hpp"
 #include "test_files.hpp"
 
 namespace allmin {

@@ -21,15 +21,15 @@
 #include <string>
 #include <utility>
 
-#include "controllers/controller.hpp"
-#include "controllers/lambda_controller.hpp"
-#include "model/load_model.hpp"
-#include "multibody/root_motion.hpp"
-#include "scenario/run.hpp"
-#include "scenario/scenario.hpp"
-#include "simulation/block_schur_solver.hpp"
-#include "simulation/jacobian.hpp"
-#include "simulation/simulation.hpp"
+#include "allmin/controllers/controller.hpp"
+#include "allmin/controllers/lambda_controller.hpp"
+#include "allmin/model_file/load_model.hpp"
+#include "allmin/multibody/root_motion.hpp"
+#include "allmin/scenario/run.hpp"
+#include "allmin/scenario/scenario.hpp"
+#include "allmin/simulation/block_schur_solver.hpp"
+#include "allmin/simulation/jacobian.hpp"
+#include "allmin/simulation/simulation.hpp"
 #include "simulation_cases.hpp"
 #include "test_files.hpp"
 

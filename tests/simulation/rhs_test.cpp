@@ -5,16 +5,16 @@
 #include <Eigen/Dense>
 #include <random>
 
-#include "joint_limits/joint_limits.hpp"
-#include "loads/prescribed_loads.hpp"
-#include "model/load_model.hpp"
-#include "multibody/dynamics.hpp"
-#include "multibody/kinematics.hpp"
-#include "muscles/activation.hpp"
-#include "muscles/mtu.hpp"
-#include "muscles/muscle_path.hpp"
+#include "allmin/joint_limits/joint_limits.hpp"
+#include "allmin/loads/prescribed_loads.hpp"
+#include "allmin/model_file/load_model.hpp"
+#include "allmin/multibody/dynamics.hpp"
+#include "allmin/multibody/kinematics.hpp"
+#include "allmin/muscles/activation.hpp"
+#include "allmin/muscles/mtu.hpp"
+#include "allmin/muscles/muscle_path.hpp"
+#include "allmin/simulation/rhs.hpp"
 #include "random_models.hpp"
-#include "simulation/rhs.hpp"
 #include "test_files.hpp"
 
 namespace allmin {

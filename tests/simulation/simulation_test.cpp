@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "simulation/simulation.hpp"
+#include "allmin/simulation/simulation.hpp"
 #include "simulation_cases.hpp"
 
 namespace allmin {

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "simulation/integrator.hpp"
+#include "allmin/simulation/integrator.hpp"
 
 namespace allmin {
 namespace {

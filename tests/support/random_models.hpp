@@ -8,7 +8,7 @@
 #include <sstream>
 #include <string>
 
-#include "model/load_model.hpp"
+#include "allmin/model_file/load_model.hpp"
 #include "test_files.hpp"
 
 namespace allmin::test {

@@ -10,11 +10,11 @@
 #include <limits>
 #include <string>
 
-#include "contact/contact.hpp"
-#include "model/load_model.hpp"
-#include "model/parse_model.hpp"
-#include "multibody/kinematics.hpp"
-#include "simulation/simulation.hpp"
+#include "allmin/contact/contact.hpp"
+#include "allmin/model_file/load_model.hpp"
+#include "allmin/model_file/parse_model.hpp"
+#include "allmin/multibody/kinematics.hpp"
+#include "allmin/simulation/simulation.hpp"
 #include "test_environment.hpp"
 
 namespace allmin::test {

@@ -3,7 +3,7 @@
 
 #include <utility>
 
-#include "simulation/environment.hpp"
+#include "allmin/simulation/environment.hpp"
 
 namespace allmin::test {
 

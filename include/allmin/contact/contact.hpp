@@ -33,7 +33,7 @@
 #include <string>
 #include <vector>
 
-#include "model/data.hpp"
+#include "allmin/model/data.hpp"
 
 namespace allmin {
 

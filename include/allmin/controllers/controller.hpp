@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "controllers/delay_buffer.hpp"
-#include "model/data.hpp"
+#include "allmin/controllers/delay_buffer.hpp"
+#include "allmin/model/data.hpp"
 
 namespace allmin {
 

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "controllers/lambda_controller.hpp"
-#include "controllers/reflex_controller.hpp"
+#include "allmin/controllers/lambda_controller.hpp"
+#include "allmin/controllers/reflex_controller.hpp"
 
 namespace allmin {
 

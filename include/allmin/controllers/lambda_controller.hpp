@@ -8,7 +8,7 @@
 
 #include <limits>
 
-#include "controllers/controller.hpp"
+#include "allmin/controllers/controller.hpp"
 
 namespace allmin {
 

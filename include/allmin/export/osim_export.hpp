@@ -8,7 +8,7 @@
 
 #include <string>
 
-#include "model/model.hpp"
+#include "allmin/model/model.hpp"
 
 namespace allmin {
 

@@ -5,7 +5,7 @@
 // binding) reports these the same way.
 #pragma once
 
-#include "model/model_error.hpp"
+#include "allmin/model_file/model_error.hpp"
 
 namespace allmin {
 

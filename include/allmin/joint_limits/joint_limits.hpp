@@ -13,7 +13,7 @@
 
 #include <Eigen/Core>
 
-#include "model/model.hpp"
+#include "allmin/model/model.hpp"
 
 namespace allmin {
 

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "math/piecewise_linear.hpp"
-#include "model/data.hpp"
-#include "multibody/applied_loads.hpp"
+#include "allmin/math/piecewise_linear.hpp"
+#include "allmin/model/data.hpp"
+#include "allmin/multibody/applied_loads.hpp"
 
 namespace allmin {
 

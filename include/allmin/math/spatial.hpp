@@ -9,7 +9,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>  // cross products
 
-#include "math/types.hpp"
+#include "allmin/math/types.hpp"
 
 namespace allmin {
 

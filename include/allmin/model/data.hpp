@@ -11,9 +11,9 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "math/spatial.hpp"
-#include "model/model.hpp"
-#include "model/mtu_forces.hpp"
+#include "allmin/math/spatial.hpp"
+#include "allmin/model/model.hpp"
+#include "allmin/model/mtu_forces.hpp"
 
 namespace allmin {
 

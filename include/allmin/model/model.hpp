@@ -12,9 +12,9 @@
 #include <string_view>
 #include <vector>
 
-#include "math/types.hpp"
-#include "model/mtu_constants.hpp"
-#include "model/muscle_parameters.hpp"
+#include "allmin/math/types.hpp"
+#include "allmin/model/mtu_constants.hpp"
+#include "allmin/model/muscle_parameters.hpp"
 
 namespace allmin {
 

@@ -3,8 +3,8 @@
 
 #include <string>
 
-#include "model/model.hpp"
-#include "model/model_spec.hpp"
+#include "allmin/model/model.hpp"
+#include "allmin/model_file/model_spec.hpp"
 
 namespace allmin {
 

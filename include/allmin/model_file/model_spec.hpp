@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "model/model.hpp"
-#include "model/model_error.hpp"
+#include "allmin/model/model.hpp"
+#include "allmin/model_file/model_error.hpp"
 
 namespace allmin {
 

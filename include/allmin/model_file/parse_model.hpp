@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "model/model_spec.hpp"
+#include "allmin/model_file/model_spec.hpp"
 
 namespace allmin {
 

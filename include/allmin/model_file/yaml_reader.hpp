@@ -11,8 +11,8 @@
 #include <utility>
 #include <vector>
 
-#include "model/model.hpp"
-#include "model/model_error.hpp"
+#include "allmin/model/model.hpp"
+#include "allmin/model_file/model_error.hpp"
 
 namespace allmin::yaml {
 

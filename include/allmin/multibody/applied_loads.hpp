@@ -5,7 +5,7 @@
 // and prescribed loads use these entry points.
 #pragma once
 
-#include "multibody/kinematics.hpp"
+#include "allmin/multibody/kinematics.hpp"
 
 namespace allmin {
 

@@ -8,7 +8,7 @@
 // data.body_applied_wrench acts in inverse_dynamics and forward_dynamics.
 #pragma once
 
-#include "multibody/kinematics.hpp"
+#include "allmin/multibody/kinematics.hpp"
 
 namespace allmin {
 

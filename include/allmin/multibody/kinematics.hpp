@@ -5,7 +5,7 @@
 
 #include <Eigen/Core>
 
-#include "model/data.hpp"
+#include "allmin/model/data.hpp"
 
 namespace allmin {
 

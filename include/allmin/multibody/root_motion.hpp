@@ -3,8 +3,8 @@
 // acceleration enter kinematics and dynamics through data.root_*.
 #pragma once
 
-#include "math/piecewise_linear.hpp"
-#include "model/data.hpp"
+#include "allmin/math/piecewise_linear.hpp"
+#include "allmin/model/data.hpp"
 
 namespace allmin {
 

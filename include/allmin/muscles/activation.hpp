@@ -7,8 +7,8 @@
 #include <cmath>
 #include <limits>
 
-#include "model/model.hpp"
-#include "muscles/lane_ops.hpp"
+#include "allmin/model/model.hpp"
+#include "allmin/muscles/lane_ops.hpp"
 
 namespace allmin {
 

@@ -6,8 +6,8 @@
 // (Boost.Math), which converges whenever the bracket holds.
 #pragma once
 
-#include "model/model.hpp"
-#include "muscles/mtu.hpp"
+#include "allmin/model/model.hpp"
+#include "allmin/muscles/mtu.hpp"
 
 namespace allmin {
 

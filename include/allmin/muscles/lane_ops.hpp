@@ -8,7 +8,7 @@
 
 #include <cmath>
 
-#include "model/mtu_constants.hpp"
+#include "allmin/model/mtu_constants.hpp"
 
 namespace allmin {
 

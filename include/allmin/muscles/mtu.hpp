@@ -8,10 +8,10 @@
 
 #include <cmath>
 
-#include "model/model.hpp"
-#include "model/mtu_constants.hpp"
-#include "model/mtu_forces.hpp"
-#include "muscles/mtu_equations.hpp"
+#include "allmin/model/model.hpp"
+#include "allmin/model/mtu_constants.hpp"
+#include "allmin/model/mtu_forces.hpp"
+#include "allmin/muscles/mtu_equations.hpp"
 
 namespace allmin {
 

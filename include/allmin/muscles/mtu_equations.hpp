@@ -10,8 +10,8 @@
 
 #include <cmath>
 
-#include "model/mtu_constants.hpp"
-#include "muscles/lane_ops.hpp"
+#include "allmin/model/mtu_constants.hpp"
+#include "allmin/muscles/lane_ops.hpp"
 
 namespace allmin {
 

@@ -3,7 +3,7 @@
 // dl_CE (Haeufle et al. 2014) and d gamma/dt (eq. 3). All muscles, no allocation.
 #pragma once
 
-#include "model/data.hpp"
+#include "allmin/model/data.hpp"
 
 namespace allmin {
 

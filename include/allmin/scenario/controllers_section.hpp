@@ -22,9 +22,9 @@
 #include <string>
 #include <vector>
 
-#include "controllers/controller_spec.hpp"
-#include "model/yaml_reader.hpp"
-#include "simulation/integrator.hpp"
+#include "allmin/controllers/controller_spec.hpp"
+#include "allmin/model_file/yaml_reader.hpp"
+#include "allmin/simulation/integrator.hpp"
 
 namespace allmin {
 

@@ -6,12 +6,12 @@
 
 #include <vector>
 
-#include "model/data.hpp"
-#include "scenario/results_schema.hpp"
-#include "scenario/run.hpp"
-#include "scenario/scenario.hpp"
-#include "simulation/simulation.hpp"
-#include "simulation/state.hpp"
+#include "allmin/model/data.hpp"
+#include "allmin/scenario/results_schema.hpp"
+#include "allmin/scenario/run.hpp"
+#include "allmin/scenario/scenario.hpp"
+#include "allmin/simulation/simulation.hpp"
+#include "allmin/simulation/state.hpp"
 
 namespace allmin {
 

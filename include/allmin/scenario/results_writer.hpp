@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "scenario/recorder.hpp"
-#include "scenario/results_schema.hpp"
-#include "scenario/run.hpp"
+#include "allmin/scenario/recorder.hpp"
+#include "allmin/scenario/results_schema.hpp"
+#include "allmin/scenario/run.hpp"
 
 namespace allmin {
 

@@ -24,9 +24,9 @@
 #include <string>
 #include <vector>
 
-#include "scenario/scenario.hpp"
-#include "simulation/environment.hpp"
-#include "simulation/simulation.hpp"
+#include "allmin/scenario/scenario.hpp"
+#include "allmin/simulation/environment.hpp"
+#include "allmin/simulation/simulation.hpp"
 
 namespace allmin {
 

@@ -33,14 +33,14 @@
 
 #include <string>
 
-#include "contact/contact.hpp"
-#include "controllers/controller_spec.hpp"
-#include "loads/prescribed_loads.hpp"
-#include "math/piecewise_linear.hpp"
-#include "model/model.hpp"
-#include "multibody/root_motion.hpp"
-#include "simulation/integrator.hpp"
-#include "simulation/rhs.hpp"
+#include "allmin/contact/contact.hpp"
+#include "allmin/controllers/controller_spec.hpp"
+#include "allmin/loads/prescribed_loads.hpp"
+#include "allmin/math/piecewise_linear.hpp"
+#include "allmin/model/model.hpp"
+#include "allmin/multibody/root_motion.hpp"
+#include "allmin/simulation/integrator.hpp"
+#include "allmin/simulation/rhs.hpp"
 
 namespace allmin {
 

@@ -9,16 +9,16 @@
 #include <string>
 #include <vector>
 
-#include "contact/contact.hpp"
-#include "loads/prescribed_loads.hpp"
-#include "math/piecewise_linear.hpp"
-#include "model/model.hpp"
-#include "model/model_spec.hpp"
-#include "model/yaml_reader.hpp"
-#include "multibody/root_motion.hpp"
-#include "scenario/controllers_section.hpp"
-#include "scenario/scenario.hpp"
-#include "simulation/integrator.hpp"
+#include "allmin/contact/contact.hpp"
+#include "allmin/loads/prescribed_loads.hpp"
+#include "allmin/math/piecewise_linear.hpp"
+#include "allmin/model/model.hpp"
+#include "allmin/model_file/model_spec.hpp"
+#include "allmin/model_file/yaml_reader.hpp"
+#include "allmin/multibody/root_motion.hpp"
+#include "allmin/scenario/controllers_section.hpp"
+#include "allmin/scenario/scenario.hpp"
+#include "allmin/simulation/integrator.hpp"
 
 namespace allmin {
 

@@ -16,14 +16,14 @@
 #include <optional>
 #include <vector>
 
-#include "contact/contact.hpp"
-#include "controllers/controller.hpp"
-#include "controllers/controller_spec.hpp"
-#include "loads/prescribed_loads.hpp"
-#include "model/model.hpp"
-#include "multibody/root_motion.hpp"
-#include "simulation/integrator.hpp"
-#include "simulation/state.hpp"
+#include "allmin/contact/contact.hpp"
+#include "allmin/controllers/controller.hpp"
+#include "allmin/controllers/controller_spec.hpp"
+#include "allmin/loads/prescribed_loads.hpp"
+#include "allmin/model/model.hpp"
+#include "allmin/multibody/root_motion.hpp"
+#include "allmin/simulation/integrator.hpp"
+#include "allmin/simulation/state.hpp"
 
 namespace allmin {
 

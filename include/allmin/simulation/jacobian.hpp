@@ -21,11 +21,11 @@
 #include <utility>
 #include <vector>
 
-#include "contact/contact.hpp"
-#include "model/data.hpp"
-#include "simulation/environment.hpp"
-#include "simulation/integrator.hpp"
-#include "simulation/rhs.hpp"
+#include "allmin/contact/contact.hpp"
+#include "allmin/model/data.hpp"
+#include "allmin/simulation/environment.hpp"
+#include "allmin/simulation/integrator.hpp"
+#include "allmin/simulation/rhs.hpp"
 
 namespace allmin {
 

@@ -4,9 +4,9 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "model/data.hpp"
-#include "muscles/equilibrium.hpp"
-#include "simulation/environment.hpp"
+#include "allmin/model/data.hpp"
+#include "allmin/muscles/equilibrium.hpp"
+#include "allmin/simulation/environment.hpp"
 
 namespace allmin {
 

@@ -12,9 +12,9 @@
 
 #include <Eigen/Core>
 
-#include "model/data.hpp"
-#include "simulation/environment.hpp"
-#include "simulation/state.hpp"
+#include "allmin/model/data.hpp"
+#include "allmin/simulation/environment.hpp"
+#include "allmin/simulation/state.hpp"
 
 namespace allmin {
 

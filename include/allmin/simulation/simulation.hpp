@@ -8,14 +8,14 @@
 #include <functional>
 #include <vector>
 
-#include "contact/contact.hpp"
-#include "controllers/controller.hpp"
-#include "model/data.hpp"
-#include "muscles/equilibrium.hpp"
-#include "simulation/environment.hpp"
-#include "simulation/integrator.hpp"
-#include "simulation/jacobian.hpp"
-#include "simulation/rhs.hpp"
+#include "allmin/contact/contact.hpp"
+#include "allmin/controllers/controller.hpp"
+#include "allmin/model/data.hpp"
+#include "allmin/muscles/equilibrium.hpp"
+#include "allmin/simulation/environment.hpp"
+#include "allmin/simulation/integrator.hpp"
+#include "allmin/simulation/jacobian.hpp"
+#include "allmin/simulation/rhs.hpp"
 
 namespace allmin {
 

@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "model/model.hpp"
+#include "allmin/model/model.hpp"
 
 namespace allmin {
 

@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "validation/validation.hpp"
+#include "allmin/validation/validation.hpp"
 
 namespace allmin::validation {
 

@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "model/data.hpp"
-#include "validation/human_reference.hpp"
+#include "allmin/model/data.hpp"
+#include "allmin/validation/human_reference.hpp"
 
 namespace allmin::validation {
 
