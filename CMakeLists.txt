@@ -47,6 +47,9 @@ if(ALLMIN_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
                       -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+  # GCC's flow-based -Wmaybe-uninitialized misfires on the sanitizers' instrumentation (seen in
+  # libstdc++'s <regex> at -O1); the Release build keeps the warning for our code.
+  target_compile_options(allmin_warnings INTERFACE -Wno-maybe-uninitialized)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
