@@ -44,16 +44,8 @@ std::string name_hint(std::string_view name, const std::vector<std::string>& nam
     if (!name.empty() && lower(candidate).starts_with(lower(name))) starting.push_back(candidate);
   if (!starting.empty() && starting.size() <= 4) return did_you_mean(starting);
   // A typo: the nearest names, at most one edit away for short names, two for longer ones.
-  size_t best_distance = name.size() <= 3 ? 1 : 2;
-  std::vector<std::string> nearest;
-  for (const auto& candidate : names) {
-    const size_t d = edit_distance_nocase(name, candidate);
-    if (d < best_distance) nearest.clear();
-    if (d <= best_distance) {
-      best_distance = d;
-      nearest.push_back(candidate);
-    }
-  }
+  // The same family first (edit_distance.hpp: LSF_r -> LSF rather than SF_r).
+  const std::vector<std::string> nearest = nearest_names(name, names, name.size() <= 3 ? 1 : 2);
   if (!nearest.empty() && nearest.size() <= 4) return did_you_mean(nearest);
   // Part of a name: the names that contain it.
   std::vector<std::string> containing;

@@ -11,6 +11,7 @@
 #include <set>
 
 #include "allmin/model/muscle_parameters.hpp"
+#include "allmin/model_file/edit_distance.hpp"
 #include "allmin/model_file/load_model.hpp"
 #include "allmin/model_file/parse_model.hpp"
 #include "allmin/muscles/mtu.hpp"
@@ -90,7 +91,7 @@ class ModelCompiler {
               const char* what) const {
     const auto [it, inserted] = seen.emplace(name.value, name.loc);
     if (!inserted) {
-      fail(name, std::string("duplicate ") + what + " name '" + name.value + "'" +
+      fail(name, std::string("duplicate ") + what + " name " + echo(name.value) +
                      (it->second.line > 0
                           ? " (first defined at line " + std::to_string(it->second.line) + ")"
                           : ""));
@@ -99,7 +100,9 @@ class ModelCompiler {
 
   int body_ref(const Field<std::string>& name) const {
     const int id = model_.body_id(name.value);
-    if (id < 0) fail(name, "unknown body '" + name.value + "'");
+    if (id < 0) {
+      fail(name, "unknown body " + echo(name.value) + did_you_mean(name.value, model_.body_names));
+    }
     return id;
   }
 
@@ -286,7 +289,7 @@ class ModelCompiler {
         const auto law = laws.find(d.limit_law.value);
         if (law == laws.end()) {
           fail(d.limit_law,
-               "unknown limit law '" + d.limit_law.value + "' (define it in `limit_laws`)");
+               "unknown limit law " + echo(d.limit_law.value) + " (define it in `limit_laws`)");
         }
         model_.dof_names.push_back(d.name.value);
         model_.dof_joint.push_back(joint_id);
@@ -478,7 +481,9 @@ class ModelCompiler {
       std::set<int> spanned;
       for (const auto& s : m.spans) {
         const int dof = model_.dof_id(s.value);
-        if (dof < 0) fail(s, "unknown DoF '" + s.value + "'");
+        if (dof < 0) {
+          fail(s, "unknown DoF " + echo(s.value) + did_you_mean(s.value, model_.dof_names));
+        }
         if (!spanned.insert(dof).second) fail(s, "DoF '" + s.value + "' is listed twice");
         if (!crossed.count(model_.dof_joint[dof])) {
           fail(s, "the path from '" + model_.body_names[origin] + "' to '" +

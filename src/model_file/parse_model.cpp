@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <numbers>
+#include <sstream>
 
 #include "allmin/math/spatial.hpp"
 #include "allmin/model/muscle_parameters.hpp"
@@ -32,8 +33,9 @@ class ModelParser {
     const YAML::Node format = top.required("format");
     const std::string version = reader_.string(format, "format");
     if (version != "allmin-model/1") {
-      reader_.fail(format, "format",
-                   "unsupported format '" + version + "' (this version reads 'allmin-model/1')");
+      reader_.fail(
+          format, "format",
+          "unsupported format " + echo(version) + " (this version reads 'allmin-model/1')");
     }
     spec_.name = reader_.string(top.required("name"), "name");
     if (top.has("description")) reader_.string(top.optional("description"), "description");
@@ -114,6 +116,49 @@ class ModelParser {
     return field_of(reader_.vec3(node, map.field(key)), node, map.field(key));
   }
 
+  // Lengths and body-frame coordinates (a body's size, a point on it, a joint centre, a
+  // deflection ellipse) are a human's: beyond kMaxBodyLength a value is a unit slip (mm read
+  // as m) or garbage that would make a run diverge far from its cause, so it is refused here.
+  // 10 m is over three times the tallest human's height, so no real model comes near it.
+  static constexpr double kMaxBodyLength = 10.0;
+  // The root's world position at t = 0: a test track's scale, 1 km (positions there still
+  // resolve 1e-13 m in double precision).
+  static constexpr double kMaxRootPosition = 1000.0;
+
+  void check_length(const YAML::Node& node, const std::string& field, double value,
+                    double bound = kMaxBodyLength) const {
+    if (std::abs(value) > bound) {
+      std::ostringstream message;
+      message << value << " m is out of range (at most " << bound << " m: "
+              << (bound == kMaxBodyLength ? "a human's lengths and body-frame coordinates"
+                                          : "the root's distance from the world origin")
+              << ")";
+      reader_.fail(node, field, message.str());
+    }
+  }
+
+  // Each coordinate of a list of n at `node`, checked by check_length.
+  template <class V>
+  void check_coordinates(const YAML::Node& node, const std::string& field, const V& v,
+                         double bound = kMaxBodyLength) const {
+    for (int i = 0; i < static_cast<int>(v.size()); ++i) {
+      check_length(node[i], indexed(field, static_cast<size_t>(i)), v[i], bound);
+    }
+  }
+
+  Field<double> length_field(MapReader& map, const char* key, bool positive) {
+    const YAML::Node node = map.required(key);
+    Field<double> f = positive ? positive_field(map, key) : non_negative_field(map, key);
+    check_length(node, map.field(key), f.value);
+    return f;
+  }
+
+  Field<Vec3> point_field(MapReader& map, const char* key) {
+    Field<Vec3> f = vec3_field(map, key);
+    check_coordinates(map.required(key), map.field(key), f.value);
+    return f;
+  }
+
   void parse_root(const YAML::Node& node) {
     MapReader root(reader_, node, "root", {"body", "mode", "position", "rpy", "dof_names"});
     spec_.root_body = name_field(root, "body");
@@ -123,6 +168,8 @@ class ModelParser {
                       : mode == "prescribed" ? RootMode::prescribed
                                              : RootMode::free;
     spec_.root_position = reader_.vec3(root.required("position"), "root.position");
+    check_coordinates(root.required("position"), "root.position", spec_.root_position,
+                      kMaxRootPosition);
     if (root.has("rpy")) spec_.root_rotation = rotation(root.optional("rpy"), "root.rpy");
     if (root.has("dof_names")) {
       const YAML::Node names = root.optional("dof_names");
@@ -215,9 +262,9 @@ class ModelParser {
       MapReader geometry(reader_, geometry_node, map.field("geometry"),
                          {"type", "r_x", "r_y", "h_z", "rpy"});
       reader_.choice(geometry.required("type"), geometry.field("type"), {"elliptic_cylinder"});
-      body.r_x = positive_field(geometry, "r_x");
-      body.r_y = positive_field(geometry, "r_y");
-      body.h_z = positive_field(geometry, "h_z");
+      body.r_x = length_field(geometry, "r_x", true);
+      body.r_y = length_field(geometry, "r_y", true);
+      body.h_z = length_field(geometry, "h_z", true);
       if (geometry.has("rpy")) {
         const YAML::Node rpy = geometry.optional("rpy");
         body.geometry_rotation =
@@ -226,19 +273,19 @@ class ModelParser {
     }
     if (map.has("long_axis")) body.long_axis = vec3_field(map, "long_axis");
     if (map.has("d1") || map.has("d2")) {
-      body.d1 = non_negative_field(map, "d1");
-      body.d2 = non_negative_field(map, "d2");
+      body.d1 = length_field(map, "d1", false);
+      body.d2 = length_field(map, "d2", false);
       if (map.has("com")) {
         reader_.fail(map.required("com"), map.field("com"),
                      "give either `com` or `d1` and `d2`, not both");
       }
     } else if (map.has("com")) {
-      body.com = vec3_field(map, "com");
+      body.com = point_field(map, "com");
     } else {
       reader_.fail(map.loc(), map.field("com"),
                    "missing centre of mass: give `d1` and `d2` (along `long_axis`) or `com`");
     }
-    if (map.has("distal")) body.distal = vec3_field(map, "distal");
+    if (map.has("distal")) body.distal = point_field(map, "distal");
     if (map.has("inertia")) {
       const YAML::Node inertia_node = map.required("inertia");
       MapReader inertia(reader_, inertia_node, map.field("inertia"),
@@ -279,7 +326,7 @@ class ModelParser {
                           type_node, map.field("type"));
     joint.parent = name_field(map, "parent");
     joint.child = name_field(map, "child");
-    if (map.has("location")) joint.location = vec3_field(map, "location");
+    if (map.has("location")) joint.location = point_field(map, "location");
     if (map.has("rpy")) joint.rotation = rotation(map.optional("rpy"), map.field("rpy"));
     if (map.has("dofs")) {
       const YAML::Node dofs = map.optional("dofs");
@@ -330,7 +377,7 @@ class ModelParser {
       }
       MapReader ellipse(reader_, map.required("ellipse"), map.field("ellipse"),
                         {"center", "rpy", "half_axes"});
-      point.center = vec3_field(ellipse, "center");
+      point.center = point_field(ellipse, "center");
       if (ellipse.has("rpy")) {
         point.rotation = rotation(ellipse.optional("rpy"), ellipse.field("rpy"));
       }
@@ -339,9 +386,10 @@ class ModelParser {
       if (half_axes.minCoeff() < 0) {
         reader_.fail(axes, ellipse.field("half_axes"), "half-axes must not be negative");
       }
+      check_coordinates(axes, ellipse.field("half_axes"), half_axes);
       point.half_axes = field_of(half_axes, axes, ellipse.field("half_axes"));
     } else {
-      point.center = vec3_field(map, "point");
+      point.center = point_field(map, "point");
     }
     return point;
   }

@@ -22,16 +22,8 @@ int muscle_of(const yaml::Reader& reader, const YAML::Node& node, const std::str
   const std::string name = reader.string(node, field);
   const int id = model.muscle_id(name);
   if (id >= 0) return id;
-  std::string best;
-  size_t best_distance = 3;  // a typo is at most two edits away
-  for (const auto& candidate : model.muscle_names) {
-    const size_t d = edit_distance_nocase(name, candidate);
-    if (d < best_distance) best_distance = d, best = candidate;
-  }
-  std::ostringstream message;
-  message << "no muscle named '" << name << "'";
-  if (!best.empty()) message << " (did you mean '" << best << "'?)";
-  reader.fail(node, field, message.str());
+  reader.fail(node, field,
+              "no muscle named " + echo(name) + did_you_mean(name, model.muscle_names));
 }
 
 // A per-muscle value: a number for all, or a map {MUSCLE: number} over the controller's muscles

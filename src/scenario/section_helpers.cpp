@@ -2,6 +2,8 @@
 
 #include <sstream>
 
+#include "allmin/model_file/edit_distance.hpp"
+
 namespace allmin::scenario_yaml {
 
 using yaml::MapReader;
@@ -67,7 +69,9 @@ int body_ref(const yaml::Reader& reader, const YAML::Node& node, const std::stri
              const Model& model) {
   const std::string name = reader.string(node, field);
   const int id = model.body_id(name);
-  if (id < 0) reader.fail(node, field, "no body named '" + name + "'");
+  if (id < 0) {
+    reader.fail(node, field, "no body named " + echo(name) + did_you_mean(name, model.body_names));
+  }
   return id;
 }
 

@@ -19,10 +19,16 @@ using namespace scenario_yaml;
 std::string read_model_ref(const yaml::Reader& reader, const YAML::Node& node) {
   const std::string model_ref = node ? reader.string(node, "model") : "bundled";
   if (model_ref == "bundled") return bundled_model_path();
+  // Empty, the path would be the scenario's folder.
+  if (model_ref.empty()) reader.fail(node, "model", "is empty: give a model file or 'bundled'");
   const fs::path path = fs::path(model_ref).is_absolute()
                             ? fs::path(model_ref)
                             : fs::path(reader.file()).parent_path() / model_ref;
-  if (!fs::exists(path)) reader.fail(node, "model", "no file '" + path.string() + "'");
+  if (!fs::exists(path)) reader.fail_missing(node, "model", path.string());
+  if (fs::is_directory(path)) {
+    reader.fail(node, "model",
+                echo(path.string(), kPathEchoLimit) + " is a directory, not a model file");
+  }
   return path.string();
 }
 

@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include "allmin/io/csv.hpp"
+#include "allmin/model_file/edit_distance.hpp"
 #include "allmin/scenario/sections.hpp"
 #include "scenario/section_helpers.hpp"
 
@@ -66,15 +67,23 @@ void read_stimulation_csv(const yaml::Reader& reader, const YAML::Node& node,
   const std::string name = reader.string(node, field);
   const fs::path path =
       fs::path(name).is_absolute() ? fs::path(name) : fs::path(reader.file()).parent_path() / name;
+  std::error_code error;
+  if (!fs::exists(path, error) && !error) {
+    reader.fail_missing(node, field, path.string(),
+                        "cannot read " + echo(path.string(), kPathEchoLimit) + " (no such file)");
+  }
   std::ifstream in(path);
-  if (!in) reader.fail(node, field, "cannot read '" + path.string() + "'");
+  if (!in) reader.fail(node, field, "cannot read " + echo(path.string(), kPathEchoLimit));
   CsvReader csv(in, path.string());
   const std::vector<std::string>& header = csv.read_header("time,<muscle>,...");
   if (header[0] != "time") csv.fail(0, "time", "the first column must be 'time'");
   std::vector<int> muscles;
   for (size_t c = 1; c < header.size(); ++c) {
     const int id = model.muscle_id(header[c]);
-    if (id < 0) csv.fail(c, header[c], "no muscle named '" + header[c] + "'");
+    if (id < 0) {
+      csv.fail(c, header[c],
+               "no muscle named " + echo(header[c]) + did_you_mean(header[c], model.muscle_names));
+    }
     muscles.push_back(id);
   }
   std::vector<double> times;
@@ -140,7 +149,10 @@ std::vector<PiecewiseLinear<double>> read_stimulation(const yaml::Reader& reader
     const std::string name = item.first.as<std::string>();
     if (name == "default" || name == "file") continue;
     const int id = model.muscle_id(name);
-    if (id < 0) reader.fail(item.first, m.field(name), "no muscle named '" + name + "'");
+    if (id < 0) {
+      reader.fail(item.first, m.field(name),
+                  "no muscle named " + echo(name) + did_you_mean(name, model.muscle_names));
+    }
     stimulation[id] = profile(reader, item.second, m.field(name));
   }
   return stimulation;

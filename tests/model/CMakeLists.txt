@@ -6,6 +6,7 @@ add_executable(model_tests
   bad_model_test.cpp
   bundled_model_test.cpp
   muscle_parameters_test.cpp
+  input_text_test.cpp
 )
 target_link_libraries(model_tests PRIVATE allmin_io GTest::gtest_main allmin_warnings)
 target_include_directories(model_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)

@@ -51,6 +51,7 @@ TEST_P(BadModel, FailsWithOneClearError) {
     EXPECT_EQ(e.line(), c.line) << what;
     EXPECT_NE(what.find(c.expect), std::string::npos) << what;
     EXPECT_EQ(what.find('\n'), std::string::npos) << "not one line: " << what;
+    EXPECT_LT(what.size(), c.file.size() + 400) << "echoes too much: " << what.substr(0, 500);
     const std::string prefix =
         c.line > 0 ? c.file + ":" + std::to_string(c.line) + ":" : c.file + ":";
     EXPECT_EQ(what.rfind(prefix, 0), 0u) << what;
@@ -80,6 +81,28 @@ TEST(BadModelFiles, EveryErrorClassOfTheIssueHasAFile) {
                                              "unreachable_path_body",
                                              "empty_path",
                                              "yaml_syntax"};
+  for (const auto& name : required) {
+    EXPECT_TRUE(std::filesystem::exists(test::data_path("bad/" + name + ".yaml"))) << name;
+  }
+}
+
+TEST(BadModelFiles, EveryInputTextClassOfIssue21HasAFile) {
+  // Documents, tags, echoed values, suggestions without case, absurd geometry.
+  const std::vector<std::string> required = {"second_document",
+                                             "second_document_syntax_error",
+                                             "empty_first_document",
+                                             "null_document",
+                                             "unknown_tag",
+                                             "binary_tag",
+                                             "control_characters",
+                                             "long_value",
+                                             "long_key",
+                                             "unknown_dof_case",
+                                             "absurd_deflection_center",
+                                             "absurd_path_point",
+                                             "absurd_body_length",
+                                             "absurd_joint_location",
+                                             "absurd_root_position"};
   for (const auto& name : required) {
     EXPECT_TRUE(std::filesystem::exists(test::data_path("bad/" + name + ".yaml"))) << name;
   }

@@ -167,8 +167,9 @@ TEST(LoadModel, MissingFileIsAClearError) {
   try {
     load_model("/nonexistent/model.yaml");
     FAIL() << "no error";
-  } catch (const ModelError& e) {
-    EXPECT_STREQ(e.what(), "/nonexistent/model.yaml: error: cannot open file");
+  } catch (const MissingFileError& e) {  // a ModelError, raised as FileNotFoundError in Python
+    EXPECT_STREQ(e.what(), "/nonexistent/model.yaml: error: cannot open file (no such file)");
+    EXPECT_EQ(e.path(), "/nonexistent/model.yaml");
   }
 }
 

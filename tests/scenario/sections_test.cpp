@@ -46,7 +46,8 @@ TEST(Sections, StimulationAndContactsNeedTheModel) {
   EXPECT_DOUBLE_EQ(u[model.muscle_id("EF_r")].value(0.1), 0.5);
   EXPECT_DOUBLE_EQ(u[model.muscle_id("EE_r")].value(0.1), 0.02);
   EXPECT_EQ(error_of([&] { read_stimulation(kReader, YAML::Load("{EX_r: 0.5}"), model); }),
-            "inline.yaml:1:2: error: stimulation.EX_r: no muscle named 'EX_r'");
+            "inline.yaml:1:2: error: stimulation.EX_r: no muscle named 'EX_r' (did you mean "
+            "'EF_r'?)");
 
   const std::string foot = model.body_names.back();
   const ContactModel c = read_contacts(

@@ -32,6 +32,11 @@ class Reader {
     fail(loc_of(node), field, message);
   }
 
+  // `node` names a file, `path`, that does not exist: a MissingFileError with `message`
+  // (default: "no file 'PATH'").
+  [[noreturn]] void fail_missing(const YAML::Node& node, const std::string& field,
+                                 const std::string& path, const std::string& message = "") const;
+
   double number(const YAML::Node& node, const std::string& field) const;
   double positive(const YAML::Node& node, const std::string& field) const;
   double non_negative(const YAML::Node& node, const std::string& field) const;

@@ -87,6 +87,42 @@ CASES = {
     "muscle_parameter_missing": ("  R_SE: 0.01\n", "", "muscle_parameters.R_SE: missing required field", "  dW_des: 0.45"),
     "override_typo": ("overrides: {dW_des: 0.35}", "overrides: {dW_dess: 0.35}", "did you mean 'dW_des'", None),
     "negative_half_axes": ("half_axes: [0, 0]", "half_axes: [-0.01, 0]", "half-axes must not be negative", None),
+    # Input text handling (issue 21): documents, tags, echoed values.
+    "second_document": ("      insertion: {body: forearm, point: [-0.025, 0, 0.02]}\n",
+                        "      insertion: {body: forearm, point: [-0.025, 0, 0.02]}\n---\nname: other\n",
+                        "a second YAML document starts here", "---\nname: other"),
+    "second_document_syntax_error": ("      insertion: {body: forearm, point: [-0.025, 0, 0.02]}\n",
+                                     "      insertion: {body: forearm, point: [-0.025, 0, 0.02]}\n"
+                                     "--- \nbodies: [\n", "a second YAML document starts here", "--- \n"),
+    "empty_first_document": ("# A small test model", "---\n---\n# A small test model",
+                             "a second YAML document starts here; an allmin file holds one document "
+                             "(the first, at line 3, is empty)", "---\n# A small"),
+    "null_document": (BASE, "--- ~\n", "the YAML document is empty (null)", None),
+    "unknown_tag": ("    mass: 2\n", "    mass: !foo 2\n", "YAML tag '!foo' is not supported", None),
+    "binary_tag": ("    mass: 1.5\n", "    mass: !!binary 1.5\n", "YAML tag '!!binary' is not supported", None),
+    "str_tag": ("    mass: 2\n", "    mass: !!str 2\n", "YAML tag '!!str' is not supported", None),
+    "control_characters": ("    mass: 2\n", '    mass: "\\e[31mred\\nline\\t"\n',
+                           "mass: expected a number, got '\\x1b[31mred\\nline\\t'", None),
+    "long_value": ("    mass: 2\n", "    mass: " + "x" * 100000 + "\n",
+                   "mass: expected a number, got '" + "x" * 60 + "...' (100000 bytes)", None),
+    # A plain key is at most 1024 characters in YAML (yaml-cpp: "illegal map value" beyond).
+    "long_key": ("    mass: 2\n", "    mass: 2\n    " + "k" * 1000 + ": 3\n",
+                 "unknown key '" + "k" * 60 + "...' (1000 bytes)", "    kkkk"),
+    "unknown_dof_case": ("    spans: [elbow_flex_ext]\n    F_max: 1550", "    spans: [Elbow_Flex_Ext]\n    F_max: 1550",
+                         "unknown DoF 'Elbow_Flex_Ext' (did you mean 'elbow_flex_ext'?)", None),
+    # Absurd geometry: lengths and body-frame coordinates beyond 10 m, the root beyond 1 km.
+    "absurd_deflection_center": ("center: [0.03, 0, -0.28]", "center: [0.03, 0, 1.2e19]",
+                                 "ellipse.center[2]: 1.2e+19 m is out of range (at most 10 m", None),
+    "absurd_path_point": ("      origin: {body: upper_arm, point: [0.02, 0, -0.05]}",
+                          "      origin: {body: upper_arm, point: [-50, 0, -0.05]}",
+                          "origin.point[0]: -50 m is out of range (at most 10 m", None),
+    "absurd_body_length": ("r_x: 0.04, r_y: 0.04, h_z: 0.3", "r_x: 0.04, r_y: 0.04, h_z: 300",
+                           "geometry.h_z: 300 m is out of range (at most 10 m", None),
+    "absurd_segment_length": ("    d1: 0.15\n", "    d1: 15\n", "d1: 15 m is out of range", None),
+    "absurd_joint_location": ("    location: [0, -0.2, 0.45]\n", "    location: [0, -0.2, 4.5e3]\n",
+                              "location[2]: 4500 m is out of range (at most 10 m", None),
+    "absurd_root_position": ("position: [0, 0, 1.2]", "position: [0, 0, 1.2e19]",
+                             "root.position[2]: 1.2e+19 m is out of range (at most 1000 m", None),
 }
 
 for name, (old, new, expect, marker) in CASES.items():

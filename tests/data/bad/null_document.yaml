@@ -1,0 +1,3 @@
+# expect: the YAML document is empty (null)
+# line: 3
+--- ~
