@@ -141,7 +141,8 @@ Command add_validate(CLI::App& app) {
 int main(int argc, char** argv) {
   using namespace allmin::cli;
   CLI::App app{"allmin - simulator of the allmin musculoskeletal all-body model"};
-  app.require_subcommand(1);
+  // At most one; none is handled below (the usage), not as CLI11's RequiredError (status 106).
+  app.require_subcommand(0, 1);
   app.set_version_flag("--version", "allmin 0.1.0");
   const std::vector<Command> commands{add_info(app),     add_mtu(app),     add_muscles(app),
                                       add_simulate(app), add_view(app),    add_plot(app),
@@ -159,7 +160,17 @@ int main(int argc, char** argv) {
       "  allmin validate -o validation\n"
       "Run 'allmin SUBCOMMAND --help' for the options of each subcommand.");
 
-  CLI11_PARSE(app, argc, argv);
+  // Every usage error exits with status 1, as every other error of allmin (CLI11's own codes
+  // run from 100 to 114); --help and --version with 0.
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 1;
+  }
+  if (app.get_subcommands().empty()) {
+    std::cerr << app.help() << "error: give a subcommand\n";
+    return 1;
+  }
   try {
     for (const Command& command : commands)
       if (command.app->parsed()) return command.run();
@@ -167,7 +178,8 @@ int main(int argc, char** argv) {
     std::cerr << e.what() << '\n';
     return 1;
   } catch (const std::exception& e) {
-    std::cerr << "allmin: error: " << e.what() << '\n';
+    // One line whatever the message echoes (a value with control characters).
+    std::cerr << "allmin: error: " << allmin::escape_control(e.what()) << '\n';
     return 1;
   }
   return 0;

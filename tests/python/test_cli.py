@@ -1,5 +1,6 @@
 """The `allmin` command line: `info` output and the error contract for bad model files."""
 import json
+import pathlib
 import re
 import subprocess
 
@@ -60,6 +61,39 @@ def test_usage_errors(cli):
     result = run(cli, "frobnicate")
     assert result.returncode != 0
     assert result.stderr.strip() != ""
+
+
+def test_no_subcommand_prints_the_usage_and_exits_1(cli):
+    # CLI11's RequiredError exited with status 106 and one line; every usage error is 1 now.
+    result = run(cli)
+    assert result.returncode == 1
+    assert result.stderr.startswith("allmin - simulator")
+    assert "Subcommands:" in result.stderr and "simulate" in result.stderr
+    assert result.stderr.rstrip().endswith("error: give a subcommand")
+    assert run(cli, "frobnicate").returncode == 1
+    assert run(cli, "info", "--no-such-option").returncode == 1
+    assert run(cli, "--help").returncode == 0
+    assert run(cli, "--version").returncode == 0
+
+
+def test_muscle_suggestions_prefer_the_same_family(cli):
+    result = run(cli, "mtu", "--muscle", "LSF_r", "--in", "-", "--out", "-")
+    assert result.returncode == 1
+    assert "no MTU named 'LSF_r'" in result.stderr
+    assert "(did you mean 'LSF'?)" in result.stderr  # not SF_r, one edit nearer
+
+
+def test_error_lines_escape_control_characters_and_cut_long_values(cli, tmp_path):
+    model = (pathlib.Path(allmin.bundled_model_path())).read_text()
+    bad = model.replace("format: allmin-model/1", 'format: "allmin\\e]0;pwned\\a' + "x" * 5000 + '"', 1)
+    path = tmp_path / "bad.yaml"
+    path.write_text(bad)
+    result = run(cli, "info", str(path))
+    assert result.returncode == 1
+    line = result.stderr.rstrip("\n")
+    assert "\n" not in line and "\x1b" not in line and "\x07" not in line
+    assert "unsupported format 'allmin\\x1b]0;pwned\\x07xxx" in line
+    assert "...' (5016 bytes)" in line and len(line) < len(str(path)) + 200
 
 
 def test_directory_instead_of_file(cli, data):
