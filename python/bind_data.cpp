@@ -79,7 +79,7 @@ py::array positions(py::handle owner, std::vector<allmin::Transform>& poses) {
 // The getter of a view of Data::*Member.
 template <auto Member>
 py::array member(py::object self) {
-  return view(self, self.cast<Data&>().*Member);
+  return view(self, self_as<Data>(self, "Data").*Member);
 }
 
 }  // namespace
@@ -95,13 +95,13 @@ void bind_data(py::module_& m) {
   // Inputs.
   data.def_property_readonly("root_pose_R",
                              [](py::object self) {
-                               return view(self, self.cast<Data&>().root_pose.R.data(), {3, 3},
-                                           {kDouble, 3 * kDouble});
+                               return view(self, self_as<Data>(self, "Data").root_pose.R.data(),
+                                           {3, 3}, {kDouble, 3 * kDouble});
                              })
       .def_property_readonly("root_pose_p",
                              [](py::object self) {
-                               return view(self, self.cast<Data&>().root_pose.p.data(), {3},
-                                           {kDouble});
+                               return view(self, self_as<Data>(self, "Data").root_pose.p.data(),
+                                           {3}, {kDouble});
                              })
       .def_property_readonly("root_velocity", &member<&Data::root_velocity>)
       .def_property_readonly("root_acceleration", &member<&Data::root_acceleration>)
@@ -113,10 +113,10 @@ void bind_data(py::module_& m) {
   // Position and velocity stages.
   data.def_property_readonly(
           "body_pose_R",
-          [](py::object self) { return rotations(self, self.cast<Data&>().body_pose); })
+          [](py::object self) { return rotations(self, self_as<Data>(self, "Data").body_pose); })
       .def_property_readonly(
           "body_pose_p",
-          [](py::object self) { return positions(self, self.cast<Data&>().body_pose); })
+          [](py::object self) { return positions(self, self_as<Data>(self, "Data").body_pose); })
       .def_property_readonly("joint_sin", &member<&Data::joint_sin>)
       .def_property_readonly("joint_cos", &member<&Data::joint_cos>)
       .def_property_readonly("dof_motion", &member<&Data::dof_motion>)

@@ -22,7 +22,7 @@ namespace {
 // A read-only numpy view of a Model array (the Model is immutable) that keeps the Model alive.
 template <auto Member>
 py::array model_array(py::object self) {
-  const std::vector<double>& v = self.cast<const ModelHandle&>().*Member;
+  const std::vector<double>& v = self_as<ModelHandle>(self, "Model").*Member;
   py::array a(py::dtype::of<double>(), {static_cast<py::ssize_t>(v.size())},
               {static_cast<py::ssize_t>(sizeof(double))}, v.data(), self);
   py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;

@@ -237,38 +237,40 @@ using SimulationClass = py::class_<allmin::Simulation>;
 void bind_construction(SimulationClass& cls) {
   using allmin::Simulation;
   const allmin::IntegratorSettings defaults;
-  cls.def(py::init([](std::shared_ptr<ModelHandle> model, const std::string& integrator,
-                      double rtol, double atol, double fixed_step, double max_step, bool muscles,
-                      bool joint_limits, std::optional<py::dict> contacts, long max_steps,
-                      int max_order, int jacobian_interval, const std::string& jacobian,
-                      const std::string& linear_solver, std::optional<Array> atol_per_state) {
-            allmin::Environment environment;
-            environment.muscles = muscles;
-            environment.joint_limits = joint_limits;
-            if (contacts) environment.contacts = contacts_arg(*model, *contacts);
-            // The state size (for atol_per_state): the layout with these contacts.
-            const int size = allmin::state_layout(*model, environment).size;
-            environment.integrator = integrator_settings(
-                {integrator, jacobian, linear_solver, rtol, atol, fixed_step, max_step, max_steps,
-                 max_order, jacobian_interval, std::move(atol_per_state)},
-                size);
-            return std::make_unique<Simulation>(*model, std::move(environment));
-          }),
-          py::arg("model"), py::arg("integrator") = std::string(to_string(defaults.kind)),
-          py::arg("rtol") = defaults.rtol, py::arg("atol") = defaults.atol,
-          py::arg("fixed_step") = defaults.fixed_step, py::arg("max_step") = defaults.max_step,
-          py::arg("muscles") = true, py::arg("joint_limits") = true,
-          py::arg("contacts") = py::none(), py::arg("max_steps") = defaults.max_steps,
-          py::arg("max_order") = defaults.max_order,
-          py::arg("jacobian_interval") = defaults.jacobian_interval,
-          py::arg("jacobian") = std::string(to_string(defaults.jacobian)),
-          py::arg("linear_solver") = std::string(to_string(defaults.linear_solver)),
-          py::arg("atol_per_state") = py::none(), py::keep_alive<1, 2>(),
-          "integrator: 'cvode_bdf', 'arkode_erk' or 'fixed_step'; the other integrator "
-          "arguments are the fields of IntegratorSettings (simulation/integrator.hpp): rtol, atol "
-          "(or atol_per_state, one per state), fixed_step [s], max_step [s] (0: no limit), "
-          "max_steps per advance, and for cvode_bdf max_order (0: 5), jacobian_interval, "
-          "jacobian ('structured', 'difference_quotient'), linear_solver ('schur', 'dense')");
+  // The model by reference: None or a foreign object is a TypeError (a holder argument would
+  // take None as a null pointer).
+  cls.def(
+      py::init([](const ModelHandle& model, const std::string& integrator, double rtol, double atol,
+                  double fixed_step, double max_step, bool muscles, bool joint_limits,
+                  std::optional<py::dict> contacts, long max_steps, int max_order,
+                  int jacobian_interval, const std::string& jacobian,
+                  const std::string& linear_solver, std::optional<Array> atol_per_state) {
+        allmin::Environment environment;
+        environment.muscles = muscles;
+        environment.joint_limits = joint_limits;
+        if (contacts) environment.contacts = contacts_arg(model, *contacts);
+        // The state size (for atol_per_state): the layout with these contacts.
+        const int size = allmin::state_layout(model, environment).size;
+        environment.integrator = integrator_settings(
+            {integrator, jacobian, linear_solver, rtol, atol, fixed_step, max_step, max_steps,
+             max_order, jacobian_interval, std::move(atol_per_state)},
+            size);
+        return std::make_unique<Simulation>(model, std::move(environment));
+      }),
+      py::arg("model").none(false), py::arg("integrator") = std::string(to_string(defaults.kind)),
+      py::arg("rtol") = defaults.rtol, py::arg("atol") = defaults.atol,
+      py::arg("fixed_step") = defaults.fixed_step, py::arg("max_step") = defaults.max_step,
+      py::arg("muscles") = true, py::arg("joint_limits") = true, py::arg("contacts") = py::none(),
+      py::arg("max_steps") = defaults.max_steps, py::arg("max_order") = defaults.max_order,
+      py::arg("jacobian_interval") = defaults.jacobian_interval,
+      py::arg("jacobian") = std::string(to_string(defaults.jacobian)),
+      py::arg("linear_solver") = std::string(to_string(defaults.linear_solver)),
+      py::arg("atol_per_state") = py::none(), py::keep_alive<1, 2>(),
+      "integrator: 'cvode_bdf', 'arkode_erk' or 'fixed_step'; the other integrator "
+      "arguments are the fields of IntegratorSettings (simulation/integrator.hpp): rtol, atol "
+      "(or atol_per_state, one per state), fixed_step [s], max_step [s] (0: no limit), "
+      "max_steps per advance, and for cvode_bdf max_order (0: 5), jacobian_interval, "
+      "jacobian ('structured', 'difference_quotient'), linear_solver ('schur', 'dense')");
   cls.def_property_readonly(
       "integrator_settings",
       [](const Simulation& sim) { return settings_dict(sim.integrator().settings()); },
@@ -304,6 +306,8 @@ void bind_stepping(SimulationClass& cls) {
           "settle",
           [](Simulation& sim, const Array& y0, double tolerance, double max_time) {
             allmin::SettleSettings settings;
+            finite_arg(tolerance, "tolerance", true);
+            finite_arg(max_time, "max_time", true);
             settings.tolerance = tolerance;
             settings.max_time = max_time;
             const allmin::SettleResult r = allmin::settle(
@@ -330,22 +334,30 @@ void bind_stepping(SimulationClass& cls) {
       .def(
           "reset",
           [](Simulation& sim, const Array& y0, double t0) {
+            finite_arg(t0, "t0");
             sim.reset(t0, vector_arg(y0, "y0", sim.layout().size, "state size"));
           },
           py::arg("y0"), py::arg("t0") = 0.0, "start (or restart) from state y0 at time t0")
       .def(
           "step",
           [](Simulation& sim, double dt) {
-            if (!(dt > 0)) throw py::value_error("dt must be positive");
+            finite_arg(dt, "dt", true);
             return to_numpy(sim.step(dt));
           },
           py::arg("dt"), "advance by dt seconds; returns the state")
       .def(
-          "advance_to", [](Simulation& sim, double t) { return to_numpy(sim.advance_to(t)); },
+          "advance_to",
+          [](Simulation& sim, double t) {
+            finite_arg(t, "t");
+            return to_numpy(sim.advance_to(t));
+          },
           py::arg("t"), "advance to time t; returns the state")
       .def(
           "set_breakpoints",
-          [](Simulation& sim, const std::vector<double>& times) { sim.set_breakpoints(times); },
+          [](Simulation& sim, const std::vector<double>& times) {
+            for (const double t : times) finite_arg(t, "times");
+            sim.set_breakpoints(times);
+          },
           py::arg("times"),
           "times [s] at which the integrator must stop rather than step across, e.g. where "
           "an input has a kink: the integrator then lands on each one exactly (a change of "
@@ -361,19 +373,26 @@ void bind_stepping(SimulationClass& cls) {
       .def_property(
           "excitation", [](Simulation& sim) { return to_numpy(Eigen::VectorXd(sim.excitation())); },
           [](Simulation& sim, const Array& u) {
-            sim.excitation() = vector_arg(u, "excitation", sim.model().nmuscle(), "nmuscle");
+            const Eigen::VectorXd v = vector_arg(u, "excitation", sim.model().nmuscle(), "nmuscle");
+            for (int i = 0; i < v.size(); ++i) {
+              excitation_arg(v[i], "excitation of muscle '" + sim.model().muscle_names[i] + "'");
+            }
+            sim.excitation() = v;
           },
-          "stimulation u per muscle (held constant between steps, clamped to [0, 1]); a "
+          "stimulation u per muscle (held constant between steps), each in [0, 1] (ValueError "
+          "otherwise: the activation dynamics are defined there, and nothing clamps it); a "
           "change takes effect at the current time")
       .def(
           "set_excitation",
           [](Simulation& sim, const std::string& name, double u) {
-            if (!std::isfinite(u)) throw py::value_error("u must be finite");
-            sim.excitation()[muscle_index(sim.model(), name)] = u;
+            const int m = muscle_index(sim.model(), name);
+            excitation_arg(u, "u");
+            sim.excitation()[m] = u;
           },
           py::arg("name"), py::arg("u"),
-          "the open-loop stimulation of one muscle; takes effect at the current time (the next "
-          "step restarts the integrator there)");
+          "the open-loop stimulation u of one muscle, in [0, 1] (ValueError otherwise, NaN "
+          "included; KeyError for an unknown muscle); takes effect at the current time (the "
+          "next step restarts the integrator there)");
 }
 
 void bind_controllers(SimulationClass& cls) {

@@ -42,6 +42,17 @@ struct ModelHandle : Model {
 using ModelClass = py::class_<ModelHandle, std::shared_ptr<ModelHandle>>;
 using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
 
+// `self` of a getter that takes the Python object (to own a numpy view) as a T&: a foreign
+// object (allmin.Data.qdd.fget(model)) is a TypeError, not a failed cast.
+template <class T>
+T& self_as(py::handle self, const char* type_name) {
+  if (!py::isinstance<T>(self)) {
+    throw py::type_error(std::string("expected an allmin.") + type_name + ", got " +
+                         py::str(py::type::handle_of(self).attr("__name__")).cast<std::string>());
+  }
+  return self.cast<T&>();
+}
+
 py::array_t<double> vec3_rows(const std::vector<Vec3>& rows);
 py::array_t<double> mat3_stack(const std::vector<Mat3>& mats);
 py::array_t<double> to_numpy(const Eigen::VectorXd& v);
@@ -67,6 +78,15 @@ struct Broadcast {
 // other 1-D arguments, 1 if all are scalars). Every entry must be finite. ValueError otherwise.
 py::ssize_t broadcast_length(std::initializer_list<Broadcast> args, py::ssize_t required = -1,
                              const char* size_name = nullptr);
+
+// A time (or tolerance) argument that must be finite, and positive if `positive`: ValueError
+// naming it otherwise. A NaN time would reach the integrator as a silent no-op or an endless
+// loop.
+void finite_arg(double value, const char* name, bool positive = false);
+
+// An excitation u must lie in [0, 1], the range of the activation dynamics (Hatze's
+// stimulation); it is refused, not clamped, so that a wrong value is seen. ValueError naming it.
+void excitation_arg(double u, const std::string& name);
 
 // Activities must lie in [0, 1] (the range of eq. 4).
 void check_activity(const Broadcast& a, py::ssize_t n);

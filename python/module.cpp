@@ -3,6 +3,8 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <cerrno>
+
 #include "allmin/model_file/load_model.hpp"
 #include "allmin/simulation/integrator.hpp"
 #include "allmin/validation/report_json.hpp"
@@ -17,16 +19,40 @@ PYBIND11_MODULE(_allmin, m) {
 
   // ModelError carries the file, line, column and field of the problem as attributes.
   static py::exception<allmin::ModelError> model_error(m, "ModelError", PyExc_ValueError);
+  // A missing model, scenario or stimulation file: both a ModelError (with its attributes) and
+  // a FileNotFoundError (errno ENOENT, filename: the missing path), so that either `except`
+  // catches it. A handle kept for the interpreter's life, as pybind11 keeps model_error.
+  static py::handle missing_file = [&m] {
+    const py::tuple bases = py::make_tuple(model_error, py::handle(PyExc_FileNotFoundError));
+    PyObject* type = PyErr_NewExceptionWithDoc(
+        "allmin._allmin.MissingFileError",
+        "A file that does not exist: a ModelError and a FileNotFoundError.", bases.ptr(), nullptr);
+    if (type == nullptr) throw py::error_already_set();
+    // The ModelError line as its text (OSError's would be "[Errno 2] ...: 'filename'").
+    py::setattr(type, "__str__",
+                py::module_::import("builtins").attr("BaseException").attr("__str__"));
+    m.attr("MissingFileError") = py::handle(type);
+    return py::handle(type);
+  }();
   py::register_exception_translator([](std::exception_ptr p) {
-    try {
-      if (p) std::rethrow_exception(p);
-    } catch (const allmin::ModelError& e) {
-      py::object error = py::reinterpret_borrow<py::object>(model_error.ptr())(e.what());
+    const auto error_of = [](py::handle type, const allmin::ModelError& e) {
+      py::object error = type(e.what());
       error.attr("file") = e.file();
       error.attr("line") = e.line();
       error.attr("column") = e.column();
       error.attr("field") = e.field();
-      PyErr_SetObject(model_error.ptr(), error.ptr());
+      return error;
+    };
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const allmin::MissingFileError& e) {
+      py::object error = error_of(missing_file, e);
+      error.attr("errno") = ENOENT;
+      error.attr("strerror") = "No such file or directory";
+      error.attr("filename") = e.path();
+      PyErr_SetObject(missing_file.ptr(), error.ptr());
+    } catch (const allmin::ModelError& e) {
+      PyErr_SetObject(model_error.ptr(), error_of(model_error, e).ptr());
     }
   });
 

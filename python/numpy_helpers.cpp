@@ -1,8 +1,11 @@
 // The numpy conversions shared by the bind_*.cpp files (binding.hpp).
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <string>
 
+#include "allmin/model_file/edit_distance.hpp"
+#include "allmin/model_file/model_error.hpp"
 #include "binding.hpp"
 
 namespace allmin::python {
@@ -26,7 +29,9 @@ py::array_t<double> mat3_stack(const std::vector<allmin::Mat3>& mats) {
 
 int muscle_index(const Model& m, const std::string& name) {
   const int id = m.muscle_id(name);
-  if (id < 0) throw py::key_error("no muscle named '" + name + "'");
+  if (id < 0) {
+    throw py::key_error("no muscle named " + echo(name) + did_you_mean(name, m.muscle_names));
+  }
   return id;
 }
 
@@ -119,6 +124,29 @@ void check_activity(const Broadcast& a, py::ssize_t n) {
                             " = " + std::to_string(a[i]) + " is outside [0, 1]");
     }
   }
+}
+
+namespace {
+
+std::string shown(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
+}  // namespace
+
+void finite_arg(double value, const char* name, bool positive) {
+  if (!std::isfinite(value)) {
+    throw py::value_error(std::string(name) + " must be finite, got " + shown(value));
+  }
+  if (positive && !(value > 0)) {
+    throw py::value_error(std::string(name) + " must be positive, got " + shown(value));
+  }
+}
+
+void excitation_arg(double u, const std::string& name) {
+  if (!(u >= 0 && u <= 1)) throw py::value_error(name + " must be in [0, 1], got " + shown(u));
 }
 
 }  // namespace allmin::python

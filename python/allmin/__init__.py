@@ -13,9 +13,16 @@ Stepping a simulation: ``sim = allmin.Simulation(model)``, ``sim.reset(sim.rest_
 
 A scenario file: ``r = allmin.simulate("scenarios/braking.yaml")``, then ``r["time"]``,
 ``r["q/lumbar_flex_ext"]``, ``r["summary"]["points"]["head"]``.
-"""
-from ._allmin import (Data, IntegrationError, Model, ModelError, Simulation, bundled_model_path,
-                      mtu_equilibrium, mtu_eval, simulate, validate, __version__)
 
-__all__ = ["Data", "IntegrationError", "Model", "ModelError", "Simulation", "bundled_model_path",
-           "mtu_equilibrium", "mtu_eval", "simulate", "validate", "__version__"]
+Errors: a bad argument type (``None``, a foreign object) is a TypeError; a bad value (an
+excitation outside [0, 1], a NaN or infinite time) a ValueError; a bad model or scenario file a
+ModelError (with .file, .line, .column, .field); a missing one a MissingFileError, both a
+ModelError and a FileNotFoundError.
+"""
+from ._allmin import (Data, IntegrationError, MissingFileError, Model, ModelError, Simulation,
+                      bundled_model_path, mtu_equilibrium, mtu_eval, simulate, validate,
+                      __version__)
+
+__all__ = ["Data", "IntegrationError", "MissingFileError", "Model", "ModelError", "Simulation",
+           "bundled_model_path", "mtu_equilibrium", "mtu_eval", "simulate", "validate",
+           "__version__"]

@@ -1,6 +1,7 @@
 """allmin.results: a results folder of `allmin simulate` read back (results.csv as named numpy
 columns, summary.json as a dict), for allmin.plot and users' own analyses."""
 import csv
+import errno
 import json
 import os
 
@@ -13,6 +14,19 @@ class PlotError(Exception):
     """Bad input: the message is one line naming the file, line or option."""
 
 
+class ResultsNotFoundError(PlotError, FileNotFoundError):
+    """A results folder or CSV file that does not exist: a PlotError (one line naming it) and
+    a FileNotFoundError (errno ENOENT, filename)."""
+
+    def __init__(self, message, filename):
+        PlotError.__init__(self, message)
+        self.errno = errno.ENOENT
+        self.strerror = os.strerror(errno.ENOENT)
+        self.filename = filename
+
+    __str__ = Exception.__str__  # the one line, not OSError's "[Errno 2] ..."
+
+
 
 class Results:
     """A results folder: results.csv as named numpy columns, summary.json as a dict."""
@@ -20,12 +34,15 @@ class Results:
     def __init__(self, folder):
         self.folder = folder
         if not os.path.isdir(folder):
-            raise PlotError("%s: no such results folder (run 'allmin simulate SCENARIO -o %s' "
-                            "first)" % (folder, folder))
+            message = ("%s: no such results folder (run 'allmin simulate SCENARIO -o %s' first)"
+                       % (folder, folder))
+            if os.path.exists(folder):
+                raise PlotError(message)
+            raise ResultsNotFoundError(message, folder)
         self.csv_path = os.path.join(folder, "results.csv")
         if not os.path.isfile(self.csv_path):
-            raise PlotError("%s: missing (not a results folder of 'allmin simulate')"
-                            % self.csv_path)
+            raise ResultsNotFoundError("%s: missing (not a results folder of 'allmin simulate')"
+                                       % self.csv_path, self.csv_path)
         self.columns, self.data = read_csv(self.csv_path)
         self.index = {c: i for i, c in enumerate(self.columns)}
         self.summary = {}
@@ -70,6 +87,8 @@ def read_csv(path):
             rows = list(csv.reader(f))
     except (UnicodeDecodeError, csv.Error) as e:
         raise PlotError("%s: not a readable CSV file (%s)" % (path, e)) from None
+    except FileNotFoundError:
+        raise ResultsNotFoundError("%s: no such file" % path, path) from None
     except OSError as e:
         raise PlotError("%s: cannot read (%s)" % (path, e.strerror)) from None
     if not rows or not any(field.strip() for field in rows[0]):
