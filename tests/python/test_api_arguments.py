@@ -58,6 +58,8 @@ def test_model_arguments_refuse_none_and_foreign_objects(model, sim):
     }
     for name, call in calls.items():
         for x in foreign:
+            if name == "Simulation" and x is None:
+                continue  # crashed the interpreter: tested in a fresh one above
             with pytest.raises(TypeError):
                 call(x)
                 pytest.fail("%s(%r) accepted" % (name, x))
