@@ -61,7 +61,7 @@ void apply_one(const std::string& file, YAML::Node& root, const ScenarioOverride
     path += (path.empty() ? "" : ".") + part;
     YAML::Node next;
     if (node.IsSequence()) {
-      if (!is_index(part)) fail(where + " is a list: '" + part + "' is not an index");
+      if (!is_index(part)) fail(where + " is a list: " + echo(part) + " is not an index");
       const size_t index = std::stoul(part);
       if (index >= node.size()) {
         fail("index " + part + " is out of range: " + where + " has " +
@@ -81,7 +81,7 @@ void apply_one(const std::string& file, YAML::Node& root, const ScenarioOverride
       if (!node[part].IsDefined()) node[part] = YAML::Node(YAML::NodeType::Map);
       next.reset(node[part]);
     } else {
-      fail(where + " is a value ('" + node.Scalar() + "'), not a mapping or a list");
+      fail(where + " is a value (" + echo(node.Scalar()) + "), not a mapping or a list");
     }
     node.reset(next);
   }

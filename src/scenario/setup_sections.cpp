@@ -162,7 +162,7 @@ void read_initial(const yaml::Reader& reader, const YAML::Node& node, const Mode
       const std::string dof = item.first.as<std::string>();
       const int d = model.dof_id(dof);
       if (d < 0 || d < model.root_nv()) {
-        reader.fail(item.first, p.field(dof), "no joint DoF named '" + dof + "' in the model");
+        reader.fail(item.first, p.field(dof), "no joint DoF named " + echo(dof) + " in the model");
       }
       const double deg = reader.number(item.second, p.field(dof));
       s.initial_q[model.nq - model.nv + d] = deg * kDegree;
