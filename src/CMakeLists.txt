@@ -84,6 +84,7 @@ add_library(allmin_io
   scenario/controllers_section.cpp
   scenario/diagnostics.cpp
   io/csv.cpp
+  io/output_file.cpp
   viewer/results_folder.cpp
   viewer/viewer_page.cpp
   export/export_common.cpp

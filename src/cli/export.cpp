@@ -1,12 +1,10 @@
 // `allmin export FORMAT [MODEL] -o FILE`: the model as MuJoCo MJCF or an OpenSim 4 document.
-#include <cerrno>
-#include <cstring>
-#include <fstream>
 #include <iostream>
 #include <stdexcept>
 
 #include "allmin/export/mjcf_export.hpp"
 #include "allmin/export/osim_export.hpp"
+#include "allmin/io/output_file.hpp"
 #include "allmin/model_file/load_model.hpp"
 #include "cli/commands.hpp"
 
@@ -30,13 +28,7 @@ int run_export(const ExportOptions& options) {
     std::cout << text;
     return 0;
   }
-  std::ofstream out(options.out, std::ios::binary);
-  if (out) out << text;
-  out.close();
-  if (!out) {
-    throw std::runtime_error("export: cannot write '" + options.out +
-                             "' (-o): " + std::strerror(errno));
-  }
+  write_file(options.out, text);  // io/output_file.hpp: all at once, every write checked
   std::cout << "wrote " << options.out << " (" << options.format << ", model " << file << ")\n";
   return 0;
 }

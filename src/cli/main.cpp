@@ -1,5 +1,7 @@
 // allmin command line: one program, one subcommand per job.
 #include <CLI/CLI.hpp>
+#include <cerrno>
+#include <cstring>
 #include <exception>
 #include <functional>
 #include <iostream>
@@ -135,6 +137,15 @@ Command add_validate(CLI::App& app) {
   return {command, [options] { return run_validate(*options); }};
 }
 
+// The exit status `status`, or 1 when standard output could not be written (a full disk, a
+// closed pipe): std::cout's errors are otherwise silent.
+int checked_stdout(int status) {
+  std::cout.flush();
+  if (std::cout) return status;
+  std::cerr << "allmin: error: cannot write standard output: " << std::strerror(errno) << '\n';
+  return 1;
+}
+
 }  // namespace
 }  // namespace allmin::cli
 
@@ -162,7 +173,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   try {
     for (const Command& command : commands)
-      if (command.app->parsed()) return command.run();
+      if (command.app->parsed()) return checked_stdout(command.run());
   } catch (const allmin::ModelError& e) {
     std::cerr << e.what() << '\n';
     return 1;

@@ -1,9 +1,8 @@
 // `allmin mtu --muscle NAME --in states.csv --out forces.csv`: one MTU of the model (Haeufle et
 // al. 2014, muscles/mtu.hpp) evaluated on every row of a CSV file of states. The whole input is
-// read and checked before anything is written, and a file output appears only complete (it is
-// written to a temporary file next to it and renamed), so an error never leaves a partial file.
-#include <unistd.h>
-
+// read and checked before anything is written, and a file output appears only complete (an
+// OutputFile: a temporary file next to it, renamed; every write checked), so an error never
+// leaves a partial file.
 #include <array>
 #include <cerrno>
 #include <cmath>
@@ -20,6 +19,7 @@
 
 #include "allmin/io/csv.hpp"
 #include "allmin/io/input_error.hpp"
+#include "allmin/io/output_file.hpp"
 #include "allmin/model_file/load_model.hpp"
 #include "allmin/muscles/mtu.hpp"
 #include "cli/commands.hpp"
@@ -162,40 +162,6 @@ std::string error_text(int error) {
   return std::strerror(error);
 }
 
-// Writes `text` to `file` all at once: a temporary file in the same folder, renamed over it.
-void write_atomically(const std::string& file, const std::string& text) {
-  const fs::path target(file);
-  std::string tmp_name = ".";
-  tmp_name += target.filename().string();
-  tmp_name += ".tmp-";
-  tmp_name += std::to_string(static_cast<long>(::getpid()));
-  const fs::path tmp = target.parent_path() / tmp_name;
-  errno = 0;
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) {
-      throw InputError(file, {}, "",
-                       "cannot create the output file" + (errno ? ": " + error_text(errno) : ""));
-    }
-    out.write(text.data(), static_cast<std::streamsize>(text.size()));
-    out.close();
-    if (!out) {
-      const int error = errno;
-      std::error_code ignored;
-      fs::remove(tmp, ignored);
-      throw InputError(file, {}, "",
-                       "cannot write the output file" + (error ? ": " + error_text(error) : ""));
-    }
-  }
-  std::error_code ec;
-  fs::rename(tmp, target, ec);
-  if (ec) {
-    std::error_code ignored;
-    fs::remove(tmp, ignored);
-    throw InputError(file, {}, "", "cannot write the output file: " + ec.message());
-  }
-}
-
 }  // namespace
 
 int run_mtu(const MtuOptions& options) {
@@ -241,7 +207,7 @@ int run_mtu(const MtuOptions& options) {
     std::cout.flush();
     if (!std::cout) throw std::runtime_error("cannot write to standard output");
   } else {
-    write_atomically(options.out, text);
+    write_file(options.out, text);  // io/output_file.hpp: all at once, checked
   }
   return 0;
 }

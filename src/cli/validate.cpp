@@ -13,11 +13,11 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "allmin/io/output_file.hpp"
 #include "allmin/model_file/load_model.hpp"
 #include "allmin/validation/report_json.hpp"
 #include "allmin/validation/validation.hpp"
@@ -142,10 +142,7 @@ int run_validate(const ValidateOptions& options) {
     if (ec)
       throw std::runtime_error("validate: cannot create " + dir.string() + ": " + ec.message());
     const std::filesystem::path json_file = dir / "validation.json";
-    std::ofstream out(json_file);
-    out << validation::report_json(report, file, true).dump(1) << '\n';
-    out.close();
-    if (!out) throw std::runtime_error("validate: cannot write " + json_file.string());
+    write_file(json_file.string(), validation::report_json(report, file, true).dump(1) + "\n");
     draw_figures(json_file, dir);
   }
   return report.passed() ? 0 : 1;

@@ -2,7 +2,10 @@
 
 #include "io/geometry_json.hpp"
 
+#include <cerrno>
 #include <charconv>
+#include <cstdio>
+#include <cstring>
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <span>
@@ -17,7 +20,7 @@ namespace fs = std::filesystem;
 // std::to_chars formats several times faster than an ostream, which was a sixth of a braking
 // run's instructions in results.csv and, before it used this too, 6 % in states.sto.
 template <class Values>
-void write_row(std::ofstream& out, const Values& values, int precision, std::string& line,
+void write_row(OutputFile& out, const Values& values, int precision, std::string& line,
                char separator = ',') {
   line.clear();
   char buffer[32];
@@ -29,12 +32,17 @@ void write_row(std::ofstream& out, const Values& values, int precision, std::str
     line.append(buffer, end);
   }
   line += '\n';
-  out << line;
+  out.write(line);
 }
 
-void write_header(std::ofstream& out, const std::vector<std::string>& names) {
-  for (size_t i = 0; i < names.size(); ++i) out << (i ? "," : "") << names[i];
-  out << "\n";
+void write_header(OutputFile& out, const std::vector<std::string>& names) {
+  std::string line;
+  for (size_t i = 0; i < names.size(); ++i) {
+    if (i) line += ',';
+    line += names[i];
+  }
+  line += '\n';
+  out.write(line);
 }
 
 // OpenSim 4 storage of the states (version=1, inDegrees=no), named as OpenSim 4 state
@@ -42,24 +50,28 @@ void write_header(std::ofstream& out, const std::vector<std::string>& names) {
 // coordinates are left out), /forceset/<muscle>/activation and /fiber_length.
 void write_opensim_states(const Model& model, const fs::path& file, const std::vector<double>& rows,
                           long nrows) {
-  std::ofstream sto(file);
-  if (!sto) throw std::runtime_error(file.string() + ": cannot write");
+  OutputFile sto(file.string());
   const long ncols = 1 + 2 * (model.nv - model.root_nv()) + 2 * model.nmuscle();
-  sto << "states\nversion=1\nnRows=" << nrows << "\nnColumns=" << ncols
-      << "\ninDegrees=no\nendheader\ntime";
+  // Appends, not operator+ chains (GCC 12 warns falsely, -Wrestrict, on some).
+  std::string header = "states\nversion=1\nnRows=";
+  header.append(std::to_string(nrows)).append("\nnColumns=").append(std::to_string(ncols));
+  header.append("\ninDegrees=no\nendheader\ntime");
   for (int d = model.root_nv(); d < model.nv; ++d) {
-    const std::string base =
-        "/jointset/" + model.joint_names[model.dof_joint[d]] + "/" + model.dof_names[d];
-    sto << "\t" << base << "/value\t" << base << "/speed";
+    std::string base = "/jointset/";
+    base.append(model.joint_names[model.dof_joint[d]]).append("/").append(model.dof_names[d]);
+    header.append("\t").append(base).append("/value\t").append(base).append("/speed");
   }
   for (const auto& name : model.muscle_names) {
-    sto << "\t/forceset/" << name << "/activation\t/forceset/" << name << "/fiber_length";
+    header.append("\t/forceset/").append(name).append("/activation\t/forceset/");
+    header.append(name).append("/fiber_length");
   }
-  sto << "\n";
+  header += '\n';
+  sto.write(header);
   std::string line;
   for (size_t start = 0; start + ncols <= rows.size(); start += ncols) {
     write_row(sto, std::span<const double>(rows.data() + start, ncols), 12, line, '\t');
   }
+  sto.commit();
 }
 
 // The results columns of the OpenSim states, in their order: time, each joint DoF's value and
@@ -102,9 +114,7 @@ void write_scene(const Model& model, const Scenario& scenario, const fs::path& f
   j["pairs"] = nlohmann::json::array();
   for (int i = 0; i < static_cast<int>(scenario.contacts.pairs.size()); ++i)
     j["pairs"].push_back(contact_pair_name(scenario.contacts, i));
-  std::ofstream out(file);
-  if (!out) throw std::runtime_error(file.string() + ": cannot write");
-  out << j.dump(2) << "\n";
+  write_file(file.string(), j.dump(2) + "\n");
 }
 
 // The run diagnostics' warnings (scenario/diagnostics.hpp), in order of first occurrence.
@@ -188,20 +198,24 @@ ResultsWriter::ResultsWriter(const std::string& out_dir, bool paths)
   std::error_code ec;
   fs::create_directories(dir_, ec);
   if (ec) throw std::runtime_error(out_dir + ": cannot create the results folder: " + ec.message());
-  csv_.open(dir_ / "results.csv");
-  if (!csv_) throw std::runtime_error(out_dir + "/results.csv: cannot write");
-  if (paths_) {
-    paths_csv_.open(dir_ / "paths.csv");
-    if (!paths_csv_) throw std::runtime_error(out_dir + "/paths.csv: cannot write");
+  // An earlier run's files go first, summary.json before the others: until this run ends the
+  // folder has no summary.json, so a run that is killed leaves none (docs/simulation.md).
+  for (const char* name :
+       {"summary.json", "results.csv", "paths.csv", "states.sto", "scene.json"}) {
+    const fs::path file = dir_ / name;
+    if (std::remove(file.c_str()) != 0 && errno != ENOENT)
+      throw OutputError(file.string() + ": cannot replace: " + std::strerror(errno));
   }
+  csv_.emplace((dir_ / "results.csv").string());
+  if (paths_) paths_csv_.emplace((dir_ / "paths.csv").string());
 }
 
 void ResultsWriter::begin(const Model& model, const ResultsSchema& schema, RunTable* table,
                           long rows) {
   table_ = table;
   if (files_) {
-    write_header(csv_, schema.columns);
-    if (paths_) write_header(paths_csv_, schema.path_columns);
+    write_header(*csv_, schema.columns);
+    if (paths_) write_header(*paths_csv_, schema.path_columns);
     sto_columns_ = opensim_state_columns(model, schema);
     sto_rows_.reserve(static_cast<size_t>(rows) * sto_columns_.size());
   }
@@ -218,8 +232,8 @@ void ResultsWriter::begin(const Model& model, const ResultsSchema& schema, RunTa
 void ResultsWriter::write(const Recorder& recorder) {
   const std::vector<double>& row = recorder.row();
   if (files_) {
-    write_row(csv_, row, 12, line_);
-    if (paths_) write_row(paths_csv_, recorder.path_row(), 9, line_);
+    write_row(*csv_, row, 12, line_);
+    if (paths_) write_row(*paths_csv_, recorder.path_row(), 9, line_);
     for (const int c : sto_columns_) sto_rows_.push_back(row[c]);
   }
   if (table_) {
@@ -234,11 +248,12 @@ void ResultsWriter::write(const Recorder& recorder) {
 void ResultsWriter::finish(const Model& model, const Scenario& scenario,
                            const RunSummary& summary) {
   if (!files_) return;
-  csv_.close();
-  if (paths_) paths_csv_.close();
+  csv_->commit();
+  if (paths_) paths_csv_->commit();
   write_opensim_states(model, dir_ / "states.sto", sto_rows_, summary.rows);
-  std::ofstream(dir_ / "summary.json") << summary_json(scenario, summary);
   write_scene(model, scenario, dir_ / "scene.json");
+  // Last: a folder with a summary.json holds the whole of the run it describes.
+  write_file((dir_ / "summary.json").string(), summary_json(scenario, summary));
 }
 
 }  // namespace allmin

@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "allmin/io/input_error.hpp"
+#include "allmin/io/output_file.hpp"
 #include "allmin/model/data.hpp"
 #include "allmin/model_file/load_model.hpp"
 #include "allmin/model_file/parse_model.hpp"
@@ -387,11 +388,7 @@ ViewerReport write_viewer(const ViewerOptions& options) {
   ViewerReport report;
   report.file =
       options.out.empty() ? (fs::path(options.results) / "view.html").string() : options.out;
-  std::ofstream out(report.file, std::ios::binary);
-  if (!out) throw std::runtime_error(report.file + ": cannot write the viewer page");
-  out << page;
-  out.close();
-  if (!out) throw std::runtime_error(report.file + ": writing the viewer page failed");
+  write_file(report.file, page);  // io/output_file.hpp: all at once, every write checked
   report.rows = frames.rows;
   report.frames = frames.count;
   report.stride = frames.stride;

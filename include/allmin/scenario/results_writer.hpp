@@ -3,12 +3,20 @@
 // files that need the whole run (states.sto, which states its row count first, summary.json,
 // scene.json). Rows are formatted into reused buffers: no allocation per row once the
 // buffers have grown to a row's length.
+// Every file is an OutputFile (io/output_file.hpp): written at a temporary name and renamed
+// when complete, every write checked (OutputError naming the file). The constructor removes
+// an earlier run's files from the folder (summary.json first) and finish() writes summary.json
+// last, so a folder with a summary.json holds a run that ended (complete or stopped with its
+// reason) and a run that is killed leaves no summary.json. Without finish() (an exception),
+// the temporary files are removed.
 #pragma once
 
 #include <filesystem>
-#include <fstream>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "allmin/io/output_file.hpp"
 
 #include "allmin/scenario/recorder.hpp"
 #include "allmin/scenario/results_schema.hpp"
@@ -18,14 +26,16 @@ namespace allmin {
 
 class ResultsWriter {
  public:
-  // With a non-empty `out_dir`, creates the folder and opens results.csv (and paths.csv with
-  // `paths`); throws std::runtime_error when it cannot.
+  // With a non-empty `out_dir`, creates the folder, removes an earlier run's files and opens
+  // results.csv (and paths.csv with `paths`) at temporary names; throws std::runtime_error
+  // (OutputError) when it cannot.
   ResultsWriter(const std::string& out_dir, bool paths);
 
   // Headers, and room for `rows` rows in the table and the OpenSim states.
   void begin(const Model& model, const ResultsSchema& schema, RunTable* table, long rows);
   void write(const Recorder& recorder);
-  // states.sto, summary.json and scene.json (nothing without a folder).
+  // Completes results.csv and paths.csv, writes states.sto, scene.json and, last,
+  // summary.json (nothing without a folder). Throws OutputError.
   void finish(const Model& model, const Scenario& scenario, const RunSummary& summary);
 
  private:
@@ -33,7 +43,7 @@ class ResultsWriter {
 
   std::filesystem::path dir_;
   bool files_ = false, paths_ = false;
-  std::ofstream csv_, paths_csv_;
+  std::optional<OutputFile> csv_, paths_csv_;  // at temporary names until finish()
   RunTable* table_ = nullptr;
   std::string line_;  // one formatted row, reused
   // The OpenSim states: which results columns, and their rows (written at the end, when the
