@@ -1,6 +1,7 @@
 // The scenario's `belts:` section (sections.hpp).
 #include <limits>
 #include <map>
+#include <tuple>
 
 #include "allmin/scenario/sections.hpp"
 #include "scenario/section_helpers.hpp"
@@ -22,13 +23,18 @@ std::vector<PathPoint> read_route(const yaml::Reader& reader, const YAML::Node& 
     point.body = body_ref(reader, e.required("body"), e.field("body"), model);
     if (e.has("ellipse") == e.has("point"))
       reader.fail(e.loc(), indexed(field, i), "give either point (a via point) or ellipse");
-    if (const YAML::Node v = present(e, "point")) point.center = reader.vec3(v, e.field("point"));
+    if (const YAML::Node v = present(e, "point"))
+      point.center = vec3_in(reader, v, e.field("point"), kLength);
     if (const YAML::Node v = present(e, "ellipse")) {
       MapReader el(reader, v, e.field("ellipse"), {"center", "rpy", "half_axes"});
-      point.center = reader.vec3(el.required("center"), el.field("center"));
+      point.center = vec3_in(reader, el.required("center"), el.field("center"), kLength);
       if (const YAML::Node rpy = present(el, "rpy"))
         point.rotation = rotation_from_rpy(reader.vec3(rpy, el.field("rpy")) * kDegree);
       point.half_axes = reader.vec2(el.required("half_axes"), el.field("half_axes"));
+      const YAML::Node axes = el.required("half_axes");
+      for (int k = 0; k < 2; ++k)
+        if (!(std::abs(point.half_axes[k]) <= kSize.high))
+          in_range(reader, axes[k], indexed(el.field("half_axes"), k), kSize);
     }
     route.push_back(point);
   }
@@ -41,9 +47,11 @@ BeltRetractor read_retractor(const yaml::Reader& reader, const YAML::Node& node,
   MapReader r(reader, node, field, {"force", "lock", "spool_out"});
   BeltRetractor retractor;
   retractor.present = true;
-  retractor.force = reader.number(r.required("force"), r.field("force"));
+  // 10 kN: a pretensioner's peak is 2-4 kN, a comfort force a few N; 10 m of webbing is more
+  // than a retractor holds. Their sign rules stay validate_belts'.
+  retractor.force = in_range(reader, r.required("force"), r.field("force"), {-1e4, 1e4, "N"});
   if (const YAML::Node v = present(r, "spool_out"))
-    retractor.spool_out = reader.number(v, r.field("spool_out"));
+    retractor.spool_out = in_range(reader, v, r.field("spool_out"), {-10, 10, "m"});
   if (const YAML::Node lock = present(r, "lock")) {
     MapReader l(reader, lock, r.field("lock"), {"time", "acceleration"});
     if (l.has("time") == l.has("acceleration"))
@@ -85,15 +93,20 @@ BeltModel read_belts(const yaml::Reader& reader, const YAML::Node& list, const M
       if (reader.choice(v, e.field("frame"), {"world", "vehicle"}) == "world")
         belt.frame = AnchorFrame::world;
     }
-    belt.start = reader.vec3(e.required("start"), e.field("start"));
-    belt.end = reader.vec3(e.required("end"), e.field("end"));
+    belt.start = vec3_in(reader, e.required("start"), e.field("start"), kLength);
+    belt.end = vec3_in(reader, e.required("end"), e.field("end"), kLength);
     if (const YAML::Node v = present(e, "route"))
       belt.route = read_route(reader, v, e.field("route"), model);
-    belt.stiffness = reader.number(e.required("stiffness"), e.field("stiffness"));
-    const std::pair<const char*, double*> optional[] = {
-        {"damping", &belt.damping}, {"pretension", &belt.pretension}, {"slack", &belt.slack}};
-    for (const auto& [key, target] : optional)
-      if (const YAML::Node v = present(e, key)) *target = reader.number(v, e.field(key));
+    // Webbing is about 1e5 N per unit strain (a steel cable of the same section about 1e7);
+    // 1e8 is no belt. Damping up to 1e6 N s; pretension as the retractor's force; slack 10 m.
+    belt.stiffness =
+        in_range(reader, e.required("stiffness"), e.field("stiffness"), {-1e8, 1e8, "N"});
+    const std::tuple<const char*, double*, Range> optional[] = {
+        {"damping", &belt.damping, {-1e6, 1e6, "N s"}},
+        {"pretension", &belt.pretension, {-1e4, 1e4, "N"}},
+        {"slack", &belt.slack, {-10, 10, "m"}}};
+    for (const auto& [key, target, range] : optional)
+      if (const YAML::Node v = present(e, key)) *target = in_range(reader, v, e.field(key), range);
     if (const YAML::Node v = present(e, "retractor"))
       belt.retractor = read_retractor(reader, v, e.field("retractor"), scenario);
     belts.belts.push_back(std::move(belt));

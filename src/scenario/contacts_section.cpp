@@ -1,5 +1,6 @@
 // The scenario's `contacts:` and `loads:` sections (sections.hpp).
 #include <map>
+#include <tuple>
 
 #include "allmin/scenario/sections.hpp"
 #include "scenario/section_helpers.hpp"
@@ -20,7 +21,7 @@ void read_planes(const yaml::Reader& reader, const YAML::Node& list, const std::
     ContactPlane plane;
     const YAML::Node name = e.required("name");
     plane.name = reader.name(name, e.field("name"));
-    plane.point = reader.vec3(e.required("point"), e.field("point"));
+    plane.point = vec3_in(reader, e.required("point"), e.field("point"), kLength);
     plane.normal = reader.vec3(e.required("normal"), e.field("normal"));
     if (const YAML::Node frame = present(e, "frame")) {
       if (reader.choice(frame, e.field("frame"), {"world", "vehicle"}) == "vehicle")
@@ -42,16 +43,16 @@ void read_spheres(const yaml::Reader& reader, const YAML::Node& list, const std:
     const YAML::Node name = e.required("name");
     sphere.name = reader.name(name, e.field("name"));
     sphere.body = body_ref(reader, e.required("body"), e.field("body"), model);
-    sphere.center = reader.vec3(e.required("center"), e.field("center"));
+    sphere.center = vec3_in(reader, e.required("center"), e.field("center"), kLength);
     if (e.has("radii")) {  // an ellipsoid
       if (e.has("radius")) reader.fail(e.loc(), f, "give either radius (a sphere) or radii");
-      sphere.radii = reader.vec3(e.required("radii"), e.field("radii"));
+      sphere.radii = vec3_in(reader, e.required("radii"), e.field("radii"), kSize);
       if (const YAML::Node rpy = present(e, "rpy")) {
         sphere.rotation = rotation_from_rpy(reader.vec3(rpy, e.field("rpy")) * kDegree);
       }
     } else {
       if (e.has("rpy")) reader.fail(e.loc(), e.field("rpy"), "only for an ellipsoid (radii)");
-      sphere.radius = reader.number(e.required("radius"), e.field("radius"));
+      sphere.radius = in_range(reader, e.required("radius"), e.field("radius"), kSize);
     }
     if (!spheres.emplace(sphere.name, static_cast<int>(i)).second)
       reader.fail(name, e.field("name"), "duplicate sphere name '" + sphere.name + "'");
@@ -78,16 +79,19 @@ void read_pairs(const yaml::Reader& reader, const YAML::Node& list, const std::s
     pair.sphere = spheres[sphere_name];
     pair.plane = planes[plane_name];
     ContactLaw& law = pair.law;
-    const std::pair<const char*, double*> fields[] = {
-        {"stiffness", &law.stiffness},
-        {"exponent", &law.exponent},
-        {"dissipation", &law.dissipation},
-        {"mu_static", &law.mu_static},
-        {"mu_kinetic", &law.mu_kinetic},
-        {"tangential_stiffness", &law.tangential_stiffness},
-        {"tangential_damping", &law.tangential_damping}};
-    for (const auto& [key, target] : fields)
-      if (const YAML::Node v = present(e, key)) *target = reader.number(v, e.field(key));
+    // The ranges' upper ends: far stiffer than steel on steel (Hertz about 1e10 N/m^1.5),
+    // exponents of the Hunt-Crossley family (1 linear, 1.5 Hertz), friction coefficients of
+    // any real pair (< 2); their sign rules stay validate_contacts'.
+    const std::tuple<const char*, double*, Range> fields[] = {
+        {"stiffness", &law.stiffness, {-1e12, 1e12, "N/m^n"}},
+        {"exponent", &law.exponent, {-5, 5, ""}},
+        {"dissipation", &law.dissipation, {-100, 100, "s/m"}},
+        {"mu_static", &law.mu_static, {-10, 10, ""}},
+        {"mu_kinetic", &law.mu_kinetic, {-10, 10, ""}},
+        {"tangential_stiffness", &law.tangential_stiffness, {-1e12, 1e12, "N/m"}},
+        {"tangential_damping", &law.tangential_damping, {-1e9, 1e9, "N s/m"}}};
+    for (const auto& [key, target, range] : fields)
+      if (const YAML::Node v = present(e, key)) *target = in_range(reader, v, e.field(key), range);
     contacts.pairs.push_back(pair);
   }
 }
@@ -131,16 +135,18 @@ std::vector<PrescribedLoad> read_loads(const yaml::Reader& reader, const YAML::N
     if (!names.emplace(load.name, static_cast<int>(i)).second)
       reader.fail(name, e.field("name"), "duplicate load name '" + load.name + "'");
     load.body = body_ref(reader, e.required("body"), e.field("body"), model);
-    if (const YAML::Node v = present(e, "point")) load.point = reader.vec3(v, e.field("point"));
+    if (const YAML::Node v = present(e, "point"))
+      load.point = vec3_in(reader, v, e.field("point"), kLength);
     if (const YAML::Node v = present(e, "frame")) {
       load.frame = reader.choice(v, e.field("frame"), {"world", "body"}) == "body" ? Frame::body
                                                                                    : Frame::world;
     }
     if (!e.has("force") && !e.has("torque")) reader.fail(e.loc(), f, "needs a force or a torque");
+    // 1 MN and 1e5 N m: 1000 body weights, far beyond any load a body survives.
     if (const YAML::Node v = present(e, "force"))
-      load.force = vec3_profile(reader, v, e.field("force"));
+      load.force = vec3_profile(reader, v, e.field("force"), {-1e6, 1e6, "N"});
     if (const YAML::Node v = present(e, "torque"))
-      load.torque = vec3_profile(reader, v, e.field("torque"));
+      load.torque = vec3_profile(reader, v, e.field("torque"), {-1e5, 1e5, "N m"});
     loads.push_back(std::move(load));
   }
   return loads;

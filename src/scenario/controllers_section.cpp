@@ -57,6 +57,30 @@ void per_muscle(const yaml::Reader& reader, const YAML::Node& node, const std::s
   }
 }
 
+// A located error unless low <= v <= high (docs/scenario-format.md, Ranges).
+void within(const yaml::Reader& reader, const YAML::Node& n, const std::string& field, double v,
+            double low, double high, const char* unit) {
+  if (v >= low && v <= high) return;
+  std::ostringstream rule;
+  rule << "must be in [" << low << ", " << high << "]" << (*unit ? " " : "") << unit << ", got "
+       << n.Scalar() << " (docs/scenario-format.md, Ranges)";
+  reader.fail(n, field, rule.str());
+}
+
+// The gains' ranges: u saturates at 1 once kp (l_CE - lambda) / l_CEopt >= 1, so kp = 1e4
+// switches at a stretch of 1e-4 l_CEopt (5 um) and beyond it is a switch, not a gain (the run
+// crawls: kp 1.8e19 ran for minutes); negative gains are positive feedback. kd so (a time,
+// 100 s); dlambda within 10 m/s (fibres shorten at up to about 1 m/s).
+struct Gain {
+  const char* key;
+  double LambdaParameters::*member;
+  double low, high;
+  const char* unit;
+};
+constexpr Gain kGains[] = {{"kp", &LambdaParameters::kp, 0, 1e4, ""},
+                           {"kd", &LambdaParameters::kd, 0, 100, "s"},
+                           {"dlambda", &LambdaParameters::dlambda, -10, 10, "m/s"}};
+
 }  // namespace
 
 std::vector<ControllerSpec> read_controllers(const yaml::Reader& reader, const YAML::Node& node,
@@ -122,6 +146,8 @@ std::vector<ControllerSpec> read_controllers(const yaml::Reader& reader, const Y
     if (e.has("delay")) {
       const YAML::Node delay = e.optional("delay");
       spec.delay = reader.non_negative(delay, e.field("delay"));
+      // Neural delays are 10-200 ms; the history of accepted steps grows with the delay.
+      within(reader, delay, e.field("delay"), spec.delay, 0, 10, "s");
       if (integrator.kind == IntegratorKind::fixed_step && spec.delay > 0 &&
           integrator.fixed_step > spec.delay) {
         reader.fail(delay, e.field("delay"),
@@ -130,9 +156,6 @@ std::vector<ControllerSpec> read_controllers(const yaml::Reader& reader, const Y
       }
     }
     if (e.has("onset")) spec.onset = reader.non_negative(e.optional("onset"), e.field("onset"));
-    const auto number = [&](const YAML::Node& n, const std::string& nf) {
-      return reader.number(n, nf);
-    };
     const auto positive = [&](const YAML::Node& n, const std::string& nf) {
       return reader.positive(n, nf);
     };
@@ -149,20 +172,27 @@ std::vector<ControllerSpec> read_controllers(const yaml::Reader& reader, const Y
     if (spec.kind == ControllerKind::reflex) {
       spec.reflex.assign(spec.muscles.size(), ReflexParameters{});
       if (e.has("threshold")) {
+        // A strain threshold above 10 (1000 %) never fires.
+        const auto threshold = [&](const YAML::Node& n, const std::string& nf) {
+          const double v = reader.positive(n, nf);
+          within(reader, n, nf, v, 0, 10, "");
+          return v;
+        };
         per_muscle(reader, e.optional("threshold"), e.field("threshold"), model, spec.muscles,
-                   positive, [&](size_t i, double v) { spec.reflex[i].threshold = v; });
+                   threshold, [&](size_t i, double v) { spec.reflex[i].threshold = v; });
       }
       lengths("reference", [&](size_t i, double v) { spec.reflex[i].reference = v; });
     } else {
       spec.lambda.assign(spec.muscles.size(), LambdaParameters{});
-      const std::pair<const char*, double LambdaParameters::*> gains[] = {
-          {"kp", &LambdaParameters::kp},
-          {"kd", &LambdaParameters::kd},
-          {"dlambda", &LambdaParameters::dlambda}};
-      for (const auto& [key, member] : gains) {
-        if (!e.has(key)) continue;
-        per_muscle(reader, e.optional(key), e.field(key), model, spec.muscles, number,
-                   [&, member = member](size_t i, double v) { spec.lambda[i].*member = v; });
+      for (const Gain& gain : kGains) {
+        if (!e.has(gain.key)) continue;
+        const auto bounded = [&](const YAML::Node& n, const std::string& nf) {
+          const double v = reader.number(n, nf);
+          within(reader, n, nf, v, gain.low, gain.high, gain.unit);
+          return v;
+        };
+        per_muscle(reader, e.optional(gain.key), e.field(gain.key), model, spec.muscles, bounded,
+                   [&](size_t i, double v) { spec.lambda[i].*gain.member = v; });
       }
       lengths("lambda", [&](size_t i, double v) { spec.lambda[i].lambda = v; });
     }

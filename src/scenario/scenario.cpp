@@ -1,5 +1,8 @@
 #include "allmin/scenario/scenario.hpp"
 
+#include <cmath>
+#include <sstream>
+
 #include "allmin/model_file/load_model.hpp"
 #include "allmin/model_file/parse_model.hpp"
 #include "allmin/model_file/yaml_reader.hpp"
@@ -9,6 +12,10 @@
 
 namespace allmin {
 namespace {
+
+// The most output rows of a run: 200 s at 1 kHz; 3.7 kB per row of results.csv for the
+// bundled model with contacts (output_rate: 2147483648 wrote 915 MB in 8 s).
+constexpr double kMaxRows = 2e5;
 
 // The sections in dependency order: the root edits the model before it is compiled, the
 // sections that name bodies, DoFs or muscles need the compiled model, and the controllers
@@ -32,9 +39,21 @@ LoadedScenario read_sections(const std::string& file, const YAML::Node& root) {
     s.root_motion = read_root(reader, n, spec, s.vehicle_motion);
   Model model = compile_model(spec);
 
-  s.duration = reader.positive(top.required("duration"), "duration");
+  // Durations from 1 us (below it the integrator's first step is round-off: 1e-308 s gave a
+  // row of NaN) to 1e4 s (hours of wall time at about real time).
+  s.duration =
+      scenario_yaml::in_range(reader, top.required("duration"), "duration", {1e-6, 1e4, "s"});
   if (const YAML::Node n = present(top, "output_rate")) {
+    // Up to 1 MHz (an output step of 1 us, the shortest duration) and at most kMaxRows rows.
     s.output_rate = reader.positive(n, "output_rate");
+    scenario_yaml::in_range(reader, n, "output_rate", {0, 1e6, "Hz"});
+    const double rows = std::ceil(s.duration * s.output_rate - 1e-9) + 1;
+    if (rows > kMaxRows) {
+      std::ostringstream rule;
+      rule << "gives " << rows << " rows over duration " << s.duration << " s, more than "
+           << kMaxRows << " (about 0.7 GB of results.csv for the bundled model)";
+      reader.fail(n, "output_rate", rule.str());
+    }
   }
   if (const YAML::Node n = present(top, "integrator")) s.integrator = read_integrator(reader, n);
   if (const YAML::Node n = present(top, "forces")) read_forces(reader, n, s);

@@ -71,13 +71,43 @@ int body_ref(const yaml::Reader& reader, const YAML::Node& node, const std::stri
   return id;
 }
 
+double in_range(const yaml::Reader& reader, const YAML::Node& node, const std::string& field,
+                const Range& range) {
+  const double value = reader.number(node, field);
+  if (!(value >= range.low && value <= range.high)) {
+    std::ostringstream rule;
+    // A symmetric range bounds the size alone (the sign rules are the value's own).
+    if (range.low == -range.high)
+      rule << "must be at most " << range.high << (*range.unit ? " " : "") << range.unit
+           << " in size";
+    else
+      rule << "must be in [" << range.low << ", " << range.high << "]" << (*range.unit ? " " : "")
+           << range.unit;
+    rule << ", got " << node.Scalar() << " (docs/scenario-format.md, Ranges)";
+    reader.fail(node, field, rule.str());
+  }
+  return value;
+}
+
+Vec3 vec3_in(const yaml::Reader& reader, const YAML::Node& node, const std::string& field,
+             const Range& range) {
+  const Vec3 v = reader.vec3(node, field);
+  for (int i = 0; i < 3; ++i)
+    if (!(v[i] >= range.low && v[i] <= range.high))
+      in_range(reader, node[i], indexed(field, i), range);
+  return v;
+}
+
 PiecewiseLinear<Vec3> vec3_profile(const yaml::Reader& reader, const YAML::Node& node,
-                                   const std::string& field) {
-  if (!node.IsMap()) return PiecewiseLinear<Vec3>({0.0}, {reader.vec3(node, field)});
+                                   const std::string& field, const Range& range) {
+  if (!node.IsMap()) return PiecewiseLinear<Vec3>({0.0}, {vec3_in(reader, node, field, range)});
   MapReader p(reader, node, field, {"times", "values"});
   const std::vector<double> times = knot_times(reader, p.required("times"), p.field("times"));
-  return PiecewiseLinear<Vec3>(
-      times, vec3_list(reader, p.required("values"), p.field("values"), times.size()));
+  const YAML::Node values = p.required("values");
+  std::vector<Vec3> list = vec3_list(reader, values, p.field("values"), times.size());
+  for (size_t i = 0; i < list.size(); ++i)
+    vec3_in(reader, values[i], indexed(p.field("values"), i), range);
+  return PiecewiseLinear<Vec3>(times, std::move(list));
 }
 
 }  // namespace allmin::scenario_yaml

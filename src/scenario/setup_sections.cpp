@@ -36,7 +36,7 @@ bool read_root(const yaml::Reader& reader, const YAML::Node& node, ModelSpec& sp
                                             : RootMode::free;
   }
   if (const YAML::Node v = present(m, "position")) {
-    spec.root_position = reader.vec3(v, m.field("position"));
+    spec.root_position = vec3_in(reader, v, m.field("position"), kLength);
   }
   if (const YAML::Node v = present(m, "rpy")) {
     spec.root_rotation = rotation_from_rpy(reader.vec3(v, m.field("rpy")) * kDegree);
@@ -52,6 +52,10 @@ bool read_root(const yaml::Reader& reader, const YAML::Node& node, ModelSpec& sp
   p.times = knot_times(reader, v.required("times"), v.field("times"));
   const size_t n = p.times.size();
   p.linear_acceleration = vec3_list(reader, v.required("acceleration"), v.field("acceleration"), n);
+  // Vehicle pulses: severe crashes peak near 100 g; 1e4 m/s^2 (1000 g) is no vehicle.
+  const YAML::Node accelerations = v.required("acceleration");
+  for (size_t i = 0; i < n; ++i)
+    vec3_in(reader, accelerations[i], indexed(v.field("acceleration"), i), {-1e4, 1e4, "m/s^2"});
   p.angular_acceleration.assign(n, 0.0);
   if (const YAML::Node a = present(v, "angular_acceleration")) {
     p.angular_acceleration = number_list(reader, a, v.field("angular_acceleration"), n);
@@ -60,8 +64,8 @@ bool read_root(const yaml::Reader& reader, const YAML::Node& node, ModelSpec& sp
     p.axis = reader.vec3(a, v.field("axis"));
     if (!(p.axis.norm() > 0)) reader.fail(a, v.field("axis"), "must be nonzero");
   }
-  if (const YAML::Node a = present(v, "velocity"))
-    p.initial_velocity = reader.vec3(a, v.field("velocity"));
+  if (const YAML::Node a = present(v, "velocity"))  // 1000 m/s: about 3x the speed of sound
+    p.initial_velocity = vec3_in(reader, a, v.field("velocity"), {-1e3, 1e3, "m/s"});
   if (const YAML::Node a = present(v, "angular_velocity")) {
     p.initial_angular_velocity = reader.number(a, v.field("angular_velocity"));
   }
@@ -80,11 +84,23 @@ IntegratorSettings read_integrator(const yaml::Reader& reader, const YAML::Node&
              : kind == "arkode_erk" ? IntegratorKind::arkode_erk
                                     : IntegratorKind::fixed_step;
   }
-  if (const YAML::Node v = present(m, "rtol")) s.rtol = reader.positive(v, m.field("rtol"));
-  if (const YAML::Node v = present(m, "atol")) s.atol = reader.positive(v, m.field("atol"));
-  if (const YAML::Node v = present(m, "step")) s.fixed_step = reader.positive(v, m.field("step"));
-  if (const YAML::Node v = present(m, "max_step"))
+  // rtol: below 1e-12 (about 1e4 rounding units of a double) no solver meets it; above 0.1 a
+  // step may be 10 % wrong and the run is no solution (rtol 1e3 ended with 1.7e14 rad).
+  if (const YAML::Node v = present(m, "rtol"))
+    s.rtol = in_range(reader, v, m.field("rtol"), {1e-12, 0.1, ""});
+  // atol, in the states' units (rad, m, rad/s, the calcium level): above 1e-3 it exceeds 2 %
+  // of a fibre length (l_CEopt 0.05 m) and of low calcium levels (0.01 and up) (atol 1e26
+  // diverged); below 1e-14 it is round-off of the states.
+  if (const YAML::Node v = present(m, "atol"))
+    s.atol = in_range(reader, v, m.field("atol"), {1e-14, 1e-3, ""});
+  // fixed_step: 10 ns to 10 ms (the output step at 100 Hz; explicit steps are stable on the
+  // stiff tendons only below about 1e-5 s).
+  if (const YAML::Node v = present(m, "step"))
+    s.fixed_step = in_range(reader, v, m.field("step"), {1e-8, 0.01, "s"});
+  if (const YAML::Node v = present(m, "max_step")) {
     s.max_step = reader.non_negative(v, m.field("max_step"));
+    if (s.max_step > 0) in_range(reader, v, m.field("max_step"), {1e-8, 1e4, "s"});  // 0: none
+  }
   // Whole numbers, within ranges (a bounded step count turns a crawling run into an error).
   const auto whole = [&](const char* key, double low, double high) {
     const YAML::Node v = m.optional(key);
@@ -143,8 +159,10 @@ void read_settle(const yaml::Reader& reader, const YAML::Node& node, const std::
   settle.enabled = true;
   if (const YAML::Node v = present(m, "tolerance"))
     settle.settings.tolerance = reader.positive(v, m.field("tolerance"));
-  if (const YAML::Node v = present(m, "max_time"))
+  if (const YAML::Node v = present(m, "max_time")) {  // as the duration's bound
     settle.settings.max_time = reader.positive(v, m.field("max_time"));
+    in_range(reader, v, m.field("max_time"), {0, 1e4, "s"});
+  }
 }
 
 void read_initial(const yaml::Reader& reader, const YAML::Node& node, const Model& model,
@@ -158,7 +176,8 @@ void read_initial(const yaml::Reader& reader, const YAML::Node& node, const Mode
       if (d < 0 || d < model.root_nv()) {
         reader.fail(item.first, p.field(dof), "no joint DoF named '" + dof + "' in the model");
       }
-      const double deg = reader.number(item.second, p.field(dof));
+      // A joint angle beyond a full turn is no posture (and trips the runaway bound of 4 pi).
+      const double deg = in_range(reader, item.second, p.field(dof), {-360, 360, "deg"});
       s.initial_q[model.nq - model.nv + d] = deg * kDegree;
     }
   }
@@ -187,7 +206,8 @@ void read_outputs(const yaml::Reader& reader, const YAML::Node& node, const Mode
       if (!names.emplace(point.name, static_cast<int>(i)).second)
         reader.fail(name, e.field("name"), "duplicate point name '" + point.name + "'");
       point.body = body_ref(reader, e.required("body"), e.field("body"), model);
-      if (const YAML::Node v = present(e, "point")) point.point = reader.vec3(v, e.field("point"));
+      if (const YAML::Node v = present(e, "point"))
+        point.point = vec3_in(reader, v, e.field("point"), kLength);
       s.points.push_back(point);
     }
   }
