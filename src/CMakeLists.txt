@@ -32,6 +32,7 @@ add_library(allmin_engine
   simulation/rest_state.cpp
   simulation/rhs.cpp
   simulation/integrator.cpp
+  simulation/integrator_names.cpp
   simulation/serial_vector_ops.cpp
   simulation/block_schur_solver.cpp
   simulation/jacobian.cpp

@@ -38,6 +38,7 @@ struct SimulateOptions {
   std::string scenario;
   std::string out;      // results folder; empty: results/<scenario name>
   bool strict = false;  // run diagnostics' warnings are errors (exit status 2)
+  double max_wall = 0;  // s of wall time for the integration; 0: none (exit status 3 past it)
   // --set KEY=VALUE overrides (scenario/overrides.hpp), in order.
   std::vector<std::string> set;
 };

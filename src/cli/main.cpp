@@ -78,6 +78,11 @@ Command add_simulate(CLI::App& app) {
                     "Treat the run diagnostics' warnings (implausible joint angles, fibre "
                     "lengths, forces) as errors: exit status 2 after writing the results");
   command
+      ->add_option("--max-wall", o.max_wall,
+                   "SECONDS of wall time for the integration; past them the run stops with its "
+                   "results so far, summary.json \"complete\": false, exit status 3")
+      ->check(CLI::PositiveNumber);
+  command
       ->add_option("--set", o.set,
                    "KEY=VALUE: replaces or adds one value of the scenario, KEY a dotted path "
                    "(controllers.0.kp, root.motion.acceleration), VALUE YAML; repeatable")

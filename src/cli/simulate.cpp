@@ -1,4 +1,7 @@
-// `allmin simulate SCENARIO [-o DIR] [--strict] [--set KEY=VALUE ...]`.
+// `allmin simulate SCENARIO [-o DIR] [--strict] [--max-wall SECONDS] [--set KEY=VALUE ...]`.
+// Exit status: 0 complete; 1 an input or output error; 2 the run stopped on a solver failure
+// or a non-finite or runaway value (or --strict warnings); 3 a limit ended it early
+// (integrator.max_steps, --max-wall). Results up to the stop are kept, summary.json says why.
 #include <unistd.h>
 
 #include <cstdio>
@@ -23,7 +26,10 @@ int run_simulate(const SimulateOptions& options) {
           : options.out;
   // Progress only on a terminal; pipes and files get the summary alone.
   std::ostream* progress = isatty(fileno(stderr)) ? &std::cerr : nullptr;
-  const RunSummary s = run_scenario(loaded.model, loaded.scenario, out, progress);
+  RunLimits limits;
+  limits.max_wall = options.max_wall;
+  const RunSummary s =
+      run_scenario(loaded.model, loaded.scenario, out, progress, nullptr, {}, limits);
   std::cout << std::setprecision(4) << "scenario " << options.scenario << " (model "
             << loaded.scenario.model_file << ")\n"
             << "  simulated " << s.simulated_time << " s in " << s.wall_time
@@ -54,9 +60,13 @@ int run_simulate(const SimulateOptions& options) {
     std::cout << "\n";
   }
   if (!s.complete) {
+    // 3: a limit ended a sound run early (integrator.max_steps, --max-wall); 2: the run failed
+    // or diverged (a solver failure, a non-finite or runaway value).
+    const bool limit = s.stop.reason == "max_steps" || s.stop.reason == "max_wall";
     std::cerr << "allmin: error: " << options.scenario << ": the simulation stopped " << s.error
+              << (s.stop.reason == "max_wall" ? " (--max-wall)" : "")
               << "; the results up to then are kept and marked incomplete\n";
-    return 2;
+    return limit ? 3 : 2;
   }
   if (options.strict && !s.warnings.empty()) {
     std::cerr << "allmin: error: " << options.scenario << ": " << s.warnings.size()

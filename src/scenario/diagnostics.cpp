@@ -39,8 +39,8 @@ constexpr const char* kContactStartHint =
 }  // namespace
 
 RunDiagnostics::RunDiagnostics(const Model& model, const Scenario& scenario, std::ostream* out,
-                               DiagnosticLimits limits)
-    : model_(model), scenario_(scenario), out_(out), limits_(limits) {
+                               DiagnosticLimits limits, RunawayLimits runaway)
+    : model_(model), scenario_(scenario), out_(out), limits_(limits), runaway_(runaway) {
   body_weight_ = std::accumulate(model.body_mass.begin(), model.body_mass.end(), 0.0) * kGravity;
   root_nv_ = model.root_nv();
   root_nq_ = model.nq - model.njoint_coordinates();
@@ -77,6 +77,33 @@ RunDiagnostics::RunDiagnostics(const Model& model, const Scenario& scenario, std
     add_slot("contact/" + contact_pair_name(scenario.contacts, p) + "/fn", "N",
              limits_.body_weights * body_weight_, true, kContactHint, kContactStartHint);
   }
+  const StateLayout layout(model_, scenario_.contacts.nstate(), scenario_.belts.nstate());
+  upper_.resize(layout.size);
+  lower_.resize(layout.size);
+  for (int i = 0; i < layout.size; ++i) upper_[i] = state_bound(i, &lower_[i]);
+}
+
+double RunDiagnostics::state_bound(int i, double* lower) const {
+  const StateLayout layout(model_, scenario_.contacts.nstate(), scenario_.belts.nstate());
+  *lower = -kInf;
+  if (i >= layout.contact) return runaway_.position;  // anchors [m], belt free lengths [m]
+  if (i >= layout.gamma) return kInf;                 // the calcium level: finite is enough
+  if (i >= layout.lce) {
+    *lower = 0;  // a fibre has a positive length
+    return runaway_.lce * model_.muscle_params.l_CEopt[i - layout.lce];
+  }
+  if (i >= layout.qd) {
+    // A free root's first three speeds are its translation's (kinematics.cpp).
+    return i - layout.qd < std::min(root_nv_, 3) ? runaway_.speed : runaway_.angular_speed;
+  }
+  if (i < root_nq_) return i < 3 ? runaway_.position : runaway_.quaternion;
+  return runaway_.angle;
+}
+
+void RunDiagnostics::record_stop(RunStop::Kind kind, int index, double t, double value,
+                                 double limit) {
+  if (stopped()) return;  // the first one is the reason
+  stop_ = {kind, index, t, value, limit, !std::isfinite(value)};
 }
 
 int RunDiagnostics::add_slot(std::string quantity, std::string unit, double limit, bool upper,
@@ -114,8 +141,18 @@ void RunDiagnostics::check(int index, double t, double v) {
 
 int RunDiagnostics::check_state(double t, const double* y) {
   const StateLayout layout(model_, scenario_.contacts.nstate(), scenario_.belts.nstate());
-  for (int i = 0; i < layout.size; ++i)
-    if (!std::isfinite(y[i])) return i;
+  for (int i = 0; i < layout.size; ++i) {
+    if (!std::isfinite(y[i])) {
+      record_stop(RunStop::Kind::state, i, t, y[i], upper_[i]);
+      return i;
+    }
+  }
+  for (int i = 0; i < layout.size; ++i) {
+    if (std::abs(y[i]) > upper_[i] || y[i] <= lower_[i]) {
+      record_stop(RunStop::Kind::state, i, t, y[i], y[i] <= lower_[i] ? lower_[i] : upper_[i]);
+      return i;
+    }
+  }
   for (int d = root_nv_; d < model_.nv; ++d) {
     const double q = y[layout.q + root_nq_ + d - root_nv_] * kDeg;
     const int s = q_slots_ + 2 * (d - root_nv_);
@@ -132,10 +169,20 @@ int RunDiagnostics::check_state(double t, const double* y) {
 }
 
 void RunDiagnostics::check_forces(double t, const Data& data, const ContactData& contact) {
-  for (int m = 0; m < model_.nmuscle(); ++m)
-    check(force_slots_ + m, t, std::abs(data.muscle_force[m]));
-  for (int p = 0; p < static_cast<int>(scenario_.contacts.pairs.size()); ++p)
+  const std::vector<double>& F_max = model_.muscle_params.F_max;
+  for (int m = 0; m < model_.nmuscle(); ++m) {
+    const double f = std::abs(data.muscle_force[m]);
+    check(force_slots_ + m, t, f);
+    if (!(f <= runaway_.muscle_force * F_max[m]))
+      record_stop(RunStop::Kind::muscle_force, m, t, data.muscle_force[m],
+                  runaway_.muscle_force * F_max[m]);
+  }
+  const double force_bound = runaway_.body_weights * body_weight_;
+  for (int p = 0; p < static_cast<int>(scenario_.contacts.pairs.size()); ++p) {
     check(contact_slots_ + p, t, contact.normal_force[p]);
+    if (!(std::abs(contact.normal_force[p]) <= force_bound))
+      record_stop(RunStop::Kind::contact_force, p, t, contact.normal_force[p], force_bound);
+  }
 }
 
 int RunDiagnostics::find_force(std::string_view prefix, std::string_view name,
@@ -160,6 +207,13 @@ void RunDiagnostics::check_force(double t, std::string_view quantity, double for
 }
 
 void RunDiagnostics::check_belt_force(double t, std::string_view belt, double force) {
+  if (!(std::abs(force) <= runaway_.body_weights * body_weight_) && !stopped()) {
+    const std::vector<Belt>& belts = scenario_.belts.belts;
+    for (size_t b = 0; b < belts.size(); ++b)
+      if (belts[b].name == belt)
+        record_stop(RunStop::Kind::belt_force, static_cast<int>(b), t, force,
+                    runaway_.body_weights * body_weight_);
+  }
   const int index = find_force("belt/", belt, "/force");
   if (index >= 0) {
     check(index, t, std::abs(force));
@@ -193,6 +247,57 @@ std::string RunDiagnostics::non_finite_reason(double t, const double* y, int i) 
     out << state_name(model_, i) << " (the root's position)";
   }
   out << " (" << state_name(model_, layout, i) << ") is " << y[i] << " (non-finite)";
+  return out.str();
+}
+
+std::string RunDiagnostics::stop_quantity() const {
+  const StateLayout layout(model_, scenario_.contacts.nstate(), scenario_.belts.nstate());
+  switch (stop_.kind) {
+    case RunStop::Kind::state:
+      return state_name(model_, layout, stop_.index);
+    case RunStop::Kind::muscle_force:
+      return "f/" + model_.muscle_names[stop_.index];
+    case RunStop::Kind::contact_force:
+      return "contact/" + contact_pair_name(scenario_.contacts, stop_.index) + "/fn";
+    case RunStop::Kind::belt_force:
+      return "belt/" + scenario_.belts.belts[stop_.index].name + "/force";
+    case RunStop::Kind::none:
+      break;
+  }
+  return {};
+}
+
+std::string RunDiagnostics::stop_unit() const {
+  if (stop_.kind != RunStop::Kind::state) return "N";
+  const StateLayout layout(model_, scenario_.contacts.nstate(), scenario_.belts.nstate());
+  const int i = stop_.index;
+  if (i >= layout.contact) return "m";  // anchors, belt free lengths
+  if (i >= layout.gamma) return "";     // the calcium level
+  if (i >= layout.lce) return "m";
+  if (i >= layout.qd) return i - layout.qd < std::min(root_nv_, 3) ? "m/s" : "rad/s";
+  if (i < root_nq_) return i < 3 ? "m" : "";
+  return "rad";
+}
+
+std::string RunDiagnostics::stop_reason() const {
+  std::ostringstream out;
+  const std::string unit = stop_unit();
+  const std::string space = unit.empty() ? "" : " ";
+  out << "at t = " << stop_.time << " s: ";
+  if (stop_.kind != RunStop::Kind::state)
+    out << "force ";
+  else
+    out << "state ";
+  out << "'" << stop_quantity() << "' is " << stop_.value << space << unit;
+  if (stop_.non_finite) {
+    out << " (non-finite)";
+    return out.str();
+  }
+  if (stop_.kind == RunStop::Kind::state && stop_.value <= lower_[stop_.index])  // l_CE > 0
+    out << ", not above its bound of " << stop_.limit << space << unit;
+  else
+    out << ", beyond its runaway bound |x| <= " << stop_.limit << space << unit;
+  out << " (the integration diverged or an input is absurd; docs/simulation.md)";
   return out.str();
 }
 

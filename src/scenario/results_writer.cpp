@@ -161,7 +161,18 @@ std::string summary_json(const Scenario& scenario, const RunSummary& summary) {
   j["model"] = scenario.model_file;
   j["integrator"] = std::string(to_string(scenario.integrator.kind));
   j["complete"] = summary.complete;
-  if (!summary.complete) j["error"] = summary.error;
+  if (!summary.complete) {
+    j["error"] = summary.error;
+    const RunStopReason& stop = summary.stop;
+    nlohmann::json reason = {{"reason", stop.reason}, {"time", stop.time}};
+    if (!stop.quantity.empty()) {
+      reason["quantity"] = stop.quantity;
+      reason["value"] = stop.value;  // NaN and infinities become null
+      reason["limit"] = stop.limit;
+      reason["unit"] = stop.unit;
+    }
+    j["stop"] = reason;
+  }
   j["simulated_time"] = summary.simulated_time;
   j["wall_time"] = summary.wall_time;
   j["real_time_factor"] = summary.real_time_factor;

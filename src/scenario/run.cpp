@@ -77,8 +77,7 @@ Eigen::VectorXd initial_state(Simulation& sim, const Model& model, const Scenari
 void watch_steps(Simulation& sim, RunDiagnostics& diagnostics) {
   if (!sim.controllers().needs_accepted_steps()) return;
   sim.set_step_observer([&diagnostics](double t, const double* y) {
-    const int bad = diagnostics.check_state(t, y);
-    if (bad >= 0) throw IntegrationError(t, diagnostics.non_finite_reason(t, y, bad));
+    if (diagnostics.check_state(t, y) >= 0) throw IntegrationError(t, diagnostics.stop_reason());
   });
 }
 
@@ -129,9 +128,35 @@ Environment scenario_environment(const Model& model, const Scenario& scenario) {
   return environment;
 }
 
+namespace {
+
+// What stopped an incomplete run: a value (the diagnostics), a limit, or the solver.
+RunStopReason stop_reason(const RunDiagnostics& diagnostics, const Simulation& sim, double time) {
+  RunStopReason stop;
+  stop.time = time;
+  if (diagnostics.stopped()) {
+    const RunStop& s = diagnostics.stop();
+    stop.reason = s.non_finite ? "non_finite" : "runaway";
+    stop.time = s.time;
+    stop.quantity = diagnostics.stop_quantity();
+    stop.unit = diagnostics.stop_unit();
+    stop.value = s.value;
+    stop.limit = s.limit;
+  } else if (sim.limit_reached() == Simulation::Limit::max_steps) {
+    stop.reason = "max_steps";
+  } else if (sim.limit_reached() == Simulation::Limit::deadline) {
+    stop.reason = "max_wall";
+  } else {
+    stop.reason = "integration_failure";
+  }
+  return stop;
+}
+
+}  // namespace
+
 RunSummary run_scenario(const Model& model, const Scenario& scenario, const std::string& out_dir,
                         std::ostream* progress, RunTable* table,
-                        const std::function<void(Simulation&)>& prepare) {
+                        const std::function<void(Simulation&)>& prepare, const RunLimits& limits) {
   ResultsWriter writer(out_dir, scenario.write_paths);
   Simulation sim(model, scenario_environment(model, scenario));
   configure_scenario_inputs(sim, scenario);
@@ -148,44 +173,55 @@ RunSummary run_scenario(const Model& model, const Scenario& scenario, const std:
   SummaryAccumulator accumulator(model, scenario);
   std::ostringstream pending_warnings;
   RunDiagnostics diagnostics(model, scenario, &pending_warnings);
+  // The checks first: a row with a non-finite or runaway value is not written (false).
   const auto record = [&](double t) {
-    recorder.record(t, sim);
-    accumulator.add(t, sim.data(), sim.contact_data(), sim.workspace().belt, recorder.points());
-    writer.write(recorder);
-    const int bad = diagnostics.check_state(t, sim.state().data());
+    diagnostics.check_state(t, sim.state().data());
     diagnostics.check_forces(t, sim.data(), sim.contact_data());
     for (size_t b = 0; b < scenario.belts.belts.size(); ++b)
       diagnostics.check_belt_force(t, scenario.belts.belts[b].name,
                                    sim.workspace().belt.tension[b]);
     flush_warnings(pending_warnings, progress);
-    if (bad >= 0)
-      throw IntegrationError(t, diagnostics.non_finite_reason(t, sim.state().data(), bad));
+    if (diagnostics.stopped()) return false;
+    recorder.record(t, sim);
+    accumulator.add(t, sim.data(), sim.contact_data(), sim.workspace().belt, recorder.points());
+    writer.write(recorder);
+    return true;
   };
 
   watch_steps(sim, diagnostics);
   if (prepare) prepare(sim);
   const auto start = std::chrono::steady_clock::now();
+  // integrator.max_steps bounds the whole run, RunLimits::max_wall its wall time.
+  sim.set_limits(scenario.integrator.max_steps,
+                 limits.max_wall > 0
+                     ? start + std::chrono::duration_cast<Simulation::Clock::duration>(
+                                   std::chrono::duration<double>(limits.max_wall))
+                     : Simulation::Clock::time_point::max());
   sim.reset(0, y0);
-  record(0);
   bool complete = false;
   std::string error;
+  double stop_time = 0;
   try {
-    for (long k = 1; k <= intervals; ++k) {
+    bool ok = record(0);
+    for (long k = 1; ok && k <= intervals; ++k) {
       const double t = std::min(scenario.duration, static_cast<double>(k) / scenario.output_rate);
       sim.advance_to(t);
-      record(t);
+      ok = record(t);
       if (progress && (k % 5 == 0 || k == intervals))
         show_progress(*progress, t, scenario.duration);
     }
-    complete = true;
+    complete = ok;
+    if (!ok) error = diagnostics.stop_reason();
   } catch (const IntegrationError& e) {
     error = e.what();
+    stop_time = e.time();
   }
   flush_warnings(pending_warnings, progress);
   if (progress) *progress << "\n";
   RunSummary summary = accumulator.summary();
   summary.complete = complete;
   summary.error = error;
+  if (!complete) summary.stop = stop_reason(diagnostics, sim, error.empty() ? 0 : stop_time);
   summary.warnings = diagnostics.warnings();
   summary.wall_time =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

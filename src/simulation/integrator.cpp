@@ -18,26 +18,6 @@
 
 namespace allmin {
 
-std::string_view to_string(IntegratorKind kind) {
-  switch (kind) {
-    case IntegratorKind::cvode_bdf:
-      return "cvode_bdf";
-    case IntegratorKind::arkode_erk:
-      return "arkode_erk";
-    case IntegratorKind::fixed_step:
-      return "fixed_step";
-  }
-  return "?";
-}
-
-std::string_view to_string(JacobianMethod method) {
-  return method == JacobianMethod::structured ? "structured" : "difference_quotient";
-}
-
-std::string_view to_string(LinearSolverKind kind) {
-  return kind == LinearSolverKind::schur ? "schur" : "dense";
-}
-
 namespace {
 
 // BlockSchurSolver as a SUNDIALS direct linear solver (setup and solve are Integrator::Impl's):
@@ -534,6 +514,15 @@ void Integrator::set_step_hook(StepHook hook) {
 
 void Integrator::set_max_step(double max_step) {
   impl_->settings.max_step = max_step;
+}
+
+void Integrator::set_max_steps(long max_steps) {
+  Impl& s = *impl_;
+  s.settings.max_steps = max_steps;
+  if (s.memory)
+    s.check(s.cvode() ? CVodeSetMaxNumSteps(s.memory, max_steps)
+                      : ERKStepSetMaxNumSteps(s.memory, max_steps),
+            "SetMaxNumSteps");
 }
 
 const IntegratorSettings& Integrator::settings() const {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -11,6 +12,16 @@
 #include "allmin/simulation/rest_state.hpp"
 
 namespace allmin {
+namespace {
+
+std::string steps_limit_message(long limit, double t) {
+  std::ostringstream out;
+  out << "at t = " << t << " s: the run reached its limit of " << limit
+      << " internal steps (integrator.max_steps)";
+  return out.str();
+}
+
+}  // namespace
 
 Simulation::Simulation(const Model& model, Environment environment)
     : model_(model),
@@ -19,7 +30,8 @@ Simulation::Simulation(const Model& model, Environment environment)
       layout_(state_layout(model, environment_)),
       data_(model),
       integrator_(
-          layout_.size, [this](double t, const double* y, double* ydot) { evaluate(t, y, ydot); },
+          layout_.size,
+          [this](double t, const double* y, double* ydot) { integrator_rhs(t, y, ydot); },
           environment_.integrator, [this](int i) { return state_name(model_, layout_, i); }),
       jacobian_(model_, environment_, workspace_),
       user_max_step_(environment_.integrator.max_step),
@@ -74,6 +86,21 @@ void Simulation::evaluate(double t, const double* y, double* ydot, ControllerSta
   if (schedule_) schedule_(t, data_.muscle_excitation);
   const auto stages = same_positions ? evaluate_rhs_same_positions : evaluate_rhs;
   stages(model_, environment_, data_, workspace_, t, y, ydot, controllers);
+}
+
+void Simulation::integrator_rhs(double t, const double* y, double* ydot) {
+  // Every 16th: a clock read costs about 20 ns, a right-hand side about 10 us.
+  if ((++rhs_count_ & 15U) == 0 && deadline_ != Clock::time_point::max() &&
+      Clock::now() > deadline_) {
+    limit_reached_ = Limit::deadline;
+    throw std::runtime_error("the wall-time limit was reached");
+  }
+  evaluate(t, y, ydot);
+}
+
+void Simulation::set_limits(long max_steps, Clock::time_point deadline) {
+  step_limit_ = max_steps;
+  deadline_ = deadline;
 }
 
 void Simulation::add_controller(std::shared_ptr<Controller> controller) {
@@ -160,6 +187,7 @@ void Simulation::restart(double t0, const Eigen::Ref<const Eigen::VectorXd>& y0,
   integrated_open_loop_ = workspace_.open_loop;
   inputs_changed_ = false;
   history_evaluations_ = 0;
+  limit_reached_ = Limit::none;
   started_ = true;
   if (!workspace_.controllers.empty()) {
     // The controllers' history starts from l_CE and dl_CE at y0, which do not depend on u.
@@ -238,8 +266,23 @@ const Eigen::VectorXd& Simulation::advance_to(double t) {
     double stop = next == breakpoints_.end() ? std::numeric_limits<double>::infinity() : *next;
     if (std::abs(stop - t) <= rounding(t)) stop = t;
     const double target = std::min(stop, t);
+    if (step_limit_ > 0) {
+      // What is left of the run's budget, as this advance's (the integrator counts per call).
+      const long left = step_limit_ - integrator_.stats().steps;
+      if (left <= 0) limit_reached_ = Limit::max_steps;
+      if (left <= 0) throw IntegrationError(now, steps_limit_message(step_limit_, now));
+      integrator_.set_max_steps(std::min(left, environment_.integrator.max_steps));
+    }
     // Throws; the workspace keeps the last good state.
-    integrator_.advance_to(target, scratch_, stop);
+    try {
+      integrator_.advance_to(target, scratch_, stop);
+    } catch (const IntegrationError& e) {
+      if (step_limit_ > 0 && integrator_.stats().steps >= step_limit_) {
+        limit_reached_ = Limit::max_steps;
+        throw IntegrationError(e.time(), steps_limit_message(step_limit_, e.time()));
+      }
+      throw;
+    }
     workspace_.y = scratch_;
     now = target;
   }

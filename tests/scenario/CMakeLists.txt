@@ -2,6 +2,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_executable(scenario_tests csv_test.cpp diagnostics_test.cpp overrides_test.cpp volunteer_test.cpp
+                              runaway_test.cpp
                               results_schema_test.cpp
                               sections_test.cpp)
 target_link_libraries(scenario_tests PRIVATE allmin_io GTest::gtest_main allmin_warnings)

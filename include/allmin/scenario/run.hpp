@@ -16,12 +16,16 @@
 //                 completed (with its error), and the run diagnostics' warnings
 //   scene.json    for viewers: the model file, the root placement and the contact geometry
 // On an integration failure the rows written so far are kept, summary.json says
-// "complete": false with the message, and the returned summary carries the error.
+// "complete": false with the message and "stop" (RunStopReason), and the returned summary
+// carries the error. A run also stops so on a non-finite or runaway value (the row at that
+// time is not written: every row holds checked values), when it has taken
+// integrator.max_steps internal steps in all, or past RunLimits::max_wall.
 // The run diagnostics (scenario/diagnostics.hpp) check the state and the forces at every
 // output time, and the state also at every accepted step when delayed controllers make the
 // simulation follow them (a step observer, which a `prepare` of its own replaces); each
-// warning is a line on stderr at its first occurrence. A non-finite state stops
-// the run as an integration failure does, its error naming the time and the state.
+// warning is a line on stderr at its first occurrence. A non-finite or runaway state or force
+// stops the run as an integration failure does, its error naming the time, the quantity and
+// its value.
 #pragma once
 
 #include <functional>
@@ -54,6 +58,24 @@ struct BeltPeak {
   double force = 0, time = 0;  // the peak tension [N] and when [s]
 };
 
+// Why an incomplete run stopped (summary.json "stop"; RunSummary::error is its sentence).
+struct RunStopReason {
+  // non_finite, runaway (a state or force beyond its bound, scenario/diagnostics.hpp),
+  // integration_failure (the solver's), max_steps (integrator.max_steps for the whole run),
+  // max_wall (RunLimits::max_wall).
+  std::string reason;
+  double time = 0;  // s
+  // non_finite and runaway: the results column (a state's by state.hpp's state_name, or
+  // f/<muscle>, contact/<pair>/fn, belt/<belt>/force), its value and bound, their unit.
+  std::string quantity, unit;
+  double value = 0, limit = 0;
+};
+
+// Bounds of a run besides the scenario's integrator.max_steps.
+struct RunLimits {
+  double max_wall = 0;  // s of wall time for the integration (after any settle); 0: none
+};
+
 struct RunSummary {
   double simulated_time = 0, wall_time = 0, real_time_factor = 0;
   long steps = 0, rhs_evaluations = 0, rows = 0;
@@ -67,6 +89,7 @@ struct RunSummary {
   std::vector<BeltPeak> belts;             // per belt
   bool complete = false;
   std::string error;
+  RunStopReason stop;  // when not complete
   // Run diagnostics (scenario/diagnostics.hpp): one per kind of implausible value, in order
   // of first occurrence. A non-finite state is not a warning: it stops the run (error).
   std::vector<RunWarning> warnings;
@@ -106,6 +129,7 @@ Eigen::VectorXd scenario_initial_state(Simulation& sim, const Model& model,
 // observer for profiling).
 RunSummary run_scenario(const Model& model, const Scenario& scenario, const std::string& out_dir,
                         std::ostream* progress = nullptr, RunTable* table = nullptr,
-                        const std::function<void(Simulation&)>& prepare = {});
+                        const std::function<void(Simulation&)>& prepare = {},
+                        const RunLimits& limits = {});
 
 }  // namespace allmin

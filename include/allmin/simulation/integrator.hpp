@@ -138,6 +138,9 @@ class Integrator {
   void set_step_hook(StepHook hook);
   // The limit on the internal step [s] (0: none), from the next reset().
   void set_max_step(double max_step);
+  // The most internal steps per advance_to (settings.max_steps), from now on (a run's whole
+  // budget is the caller's: Simulation::set_limits). Throws IntegrationError if SUNDIALS does.
+  void set_max_steps(long max_steps);
   const IntegratorSettings& settings() const;
   // Integrates to t_out > time() and writes y(t_out). Throws IntegrationError. With a
   // `stop_time` >= t_out the adaptive integrators take no step past it (SUNDIALS' stop time)

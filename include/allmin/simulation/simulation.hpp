@@ -5,6 +5,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <chrono>
 #include <functional>
 #include <vector>
 
@@ -83,6 +84,16 @@ class Simulation {
   using StepObserver = std::function<void(double t, const double* y)>;
   void set_step_observer(StepObserver observer);
 
+  // Bounds on the integration from the next advance_to on, for runs that must end: at most
+  // `max_steps` internal steps since reset() in all (stats().steps; 0: none; each advance_to
+  // gets what is left, so the whole run is bounded, not one advance), and no right-hand side
+  // after `deadline` (the clock is read at every 16th). Reaching one throws IntegrationError
+  // from advance_to and limit_reached() says which (until the next reset()).
+  enum class Limit { none, max_steps, deadline };
+  using Clock = std::chrono::steady_clock;
+  void set_limits(long max_steps, Clock::time_point deadline = Clock::time_point::max());
+  Limit limit_reached() const { return limit_reached_; }
+
   const Model& model() const { return model_; }
   const Environment& environment() const { return environment_; }
   const Workspace& workspace() const { return workspace_; }
@@ -120,6 +131,12 @@ class Simulation {
   // The inputs the integrator's history was computed with: a change restarts it at time().
   Eigen::VectorXd integrated_open_loop_;
   bool inputs_changed_ = false;
+  long step_limit_ = 0;  // set_limits
+  Clock::time_point deadline_ = Clock::time_point::max();
+  unsigned rhs_count_ = 0;
+  Limit limit_reached_ = Limit::none;
+  // The integrator's right-hand side: evaluate(), with the deadline's check.
+  void integrator_rhs(double t, const double* y, double* ydot);
 
   // The right-hand side at (t, y): the open-loop stimulation, then the stages (the
   // controllers' unless skipped; l_CE and dl_CE do not depend on them).
