@@ -28,7 +28,16 @@ int run_export(const ExportOptions& options) {
     std::cout << text;
     return 0;
   }
-  write_file(options.out, text);  // io/output_file.hpp: all at once, every write checked
+  try {
+    write_file(options.out, text);  // io/output_file.hpp: all at once, every write checked
+  } catch (const OutputError& e) {
+    // "export: cannot write 'FILE' (-o): REASON", as before the shared writer.
+    const std::string& message = e.message();
+    const std::string prefix = "cannot write";
+    const std::string reason =
+        message.starts_with(prefix) ? message.substr(prefix.size()) : ": " + message;
+    throw std::runtime_error("export: cannot write '" + options.out + "' (-o)" + reason);
+  }
   std::cout << "wrote " << options.out << " (" << options.format << ", model " << file << ")\n";
   return 0;
 }

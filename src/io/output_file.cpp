@@ -35,7 +35,7 @@ bool write_all(int fd, const char* data, std::size_t size) {
 }  // namespace
 
 OutputFile::OutputFile(std::string path) : path_(std::move(path)) {
-  if (path_.empty()) throw OutputError("cannot write a file with an empty name");
+  if (path_.empty()) throw OutputError("(output)", "cannot write a file with an empty name");
   std::error_code ec;
   fs::path target(path_);
   // A link is followed: the file it names is replaced, the link stays.
@@ -67,10 +67,9 @@ OutputFile::~OutputFile() {
 
 void OutputFile::fail(const char* what, int error) {
   discard();
-  std::string message = path_;
-  message.append(": ").append(what);
+  std::string message = what;
   if (error != 0) message.append(": ").append(std::strerror(error));
-  throw OutputError(message);
+  throw OutputError(path_, message);
 }
 
 void OutputFile::flush() {

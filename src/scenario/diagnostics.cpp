@@ -147,12 +147,6 @@ int RunDiagnostics::check_state(double t, const double* y) {
       return i;
     }
   }
-  for (int i = 0; i < layout.size; ++i) {
-    if (std::abs(y[i]) > upper_[i] || y[i] <= lower_[i]) {
-      record_stop(RunStop::Kind::state, i, t, y[i], y[i] <= lower_[i] ? lower_[i] : upper_[i]);
-      return i;
-    }
-  }
   for (int d = root_nv_; d < model_.nv; ++d) {
     const double q = y[layout.q + root_nq_ + d - root_nv_] * kDeg;
     const int s = q_slots_ + 2 * (d - root_nv_);
@@ -164,6 +158,13 @@ int RunDiagnostics::check_state(double t, const double* y) {
     const double ratio = y[layout.lce + m] / l_opt[m];
     check(lce_slots_ + 2 * m, t, ratio);
     check(lce_slots_ + 2 * m + 1, t, ratio);
+  }
+  // After the warnings' checks, which record the same state's implausible values.
+  for (int i = 0; i < layout.size; ++i) {
+    if (std::abs(y[i]) > upper_[i] || y[i] <= lower_[i]) {
+      record_stop(RunStop::Kind::state, i, t, y[i], y[i] <= lower_[i] ? lower_[i] : upper_[i]);
+      return i;
+    }
   }
   return -1;
 }

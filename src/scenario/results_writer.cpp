@@ -215,7 +215,7 @@ ResultsWriter::ResultsWriter(const std::string& out_dir, bool paths)
        {"summary.json", "results.csv", "paths.csv", "states.sto", "scene.json"}) {
     const fs::path file = dir_ / name;
     if (std::remove(file.c_str()) != 0 && errno != ENOENT)
-      throw OutputError(file.string() + ": cannot replace: " + std::strerror(errno));
+      throw OutputError(file.string(), std::string("cannot replace: ") + std::strerror(errno));
   }
   csv_.emplace((dir_ / "results.csv").string());
   if (paths_) paths_csv_.emplace((dir_ / "paths.csv").string());

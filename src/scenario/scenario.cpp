@@ -41,8 +41,9 @@ LoadedScenario read_sections(const std::string& file, const YAML::Node& root) {
 
   // Durations from 1 us (below it the integrator's first step is round-off: 1e-308 s gave a
   // row of NaN) to 1e4 s (hours of wall time at about real time).
-  s.duration =
-      scenario_yaml::in_range(reader, top.required("duration"), "duration", {1e-6, 1e4, "s"});
+  const YAML::Node duration = top.required("duration");
+  s.duration = reader.positive(duration, "duration");
+  scenario_yaml::in_range(reader, duration, "duration", {1e-6, 1e4, "s"});
   if (const YAML::Node n = present(top, "output_rate")) {
     // Up to 1 MHz (an output step of 1 us, the shortest duration) and at most kMaxRows rows.
     s.output_rate = reader.positive(n, "output_rate");

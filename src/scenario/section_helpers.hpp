@@ -26,7 +26,7 @@ struct Range {
 // Lengths in a scenario (positions, radii, anchors, route points) [m]: the body spans 2 m; 100 m
 // from an origin is a unit mistake (mm as m) or garbage.
 constexpr Range kLength{-100, 100, "m"};
-constexpr Range kSize{0, 100, "m"};  // radii, half axes
+constexpr Range kSize{-100, 100, "m"};  // radii, half axes (the sign: the validator's)
 
 // A number in `range` (inclusive), else a located error "must be in [low, high] unit".
 double in_range(const yaml::Reader& reader, const YAML::Node& node, const std::string& field,

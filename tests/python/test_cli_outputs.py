@@ -34,7 +34,7 @@ def mtu_input(tmp_path):
 def test_mtu_out_dev_full_is_an_error_naming_it(cli, mtu_input):
     result = run(cli, "mtu", "--muscle", "EF_r", "--in", str(mtu_input), "--out", "/dev/full")
     assert result.returncode == 1
-    assert "/dev/full: cannot write: No space left on device" in result.stderr
+    assert "/dev/full: error: cannot write: No space left on device" in result.stderr
     # Written in place: a device is never replaced by a renamed temporary file.
     assert full_device_intact()
 
@@ -47,7 +47,7 @@ def test_mtu_out_dev_full_is_an_error_naming_it(cli, mtu_input):
 def test_export_to_a_full_disk_fails(cli, args):
     result = run(cli, *args)
     assert result.returncode == 1
-    assert "/dev/full: cannot write" in result.stderr
+    assert "cannot write '/dev/full' (-o): No space left on device" in result.stderr
     assert full_device_intact()
 
 
@@ -71,7 +71,7 @@ def test_view_page_to_a_full_disk_fails(cli, tmp_path):
     assert run(cli, "simulate", str(ARM), "-o", str(out)).returncode == 0
     result = run(cli, "view", str(out), "-o", "/dev/full")
     assert result.returncode == 1
-    assert "/dev/full: cannot write" in result.stderr
+    assert "/dev/full: error: cannot write: No space left on device" in result.stderr
     assert full_device_intact()
 
 
@@ -95,7 +95,7 @@ def test_a_write_error_mid_run_stops_with_the_path_and_no_summary(cli, tmp_path)
     result = subprocess.run([cli, "simulate", str(ARM), "-o", str(out)], capture_output=True,
                             text=True, timeout=600, preexec_fn=limit_file_size)
     assert result.returncode == 1, result.stderr
-    assert f"{out / 'results.csv'}: cannot write: File too large" in result.stderr
+    assert f"{out / 'results.csv'}: error: cannot write: File too large" in result.stderr
     # Nothing half-written: the temporary files are removed and no summary claims a run.
     assert list(out.iterdir()) == []
 

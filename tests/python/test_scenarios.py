@@ -293,15 +293,15 @@ def test_standing_is_held_by_its_controllers(cli, tmp_path):
 
 
 def test_max_steps_stops_a_crawling_run_as_incomplete(cli, tmp_path):
-    # Ten internal steps per 10 ms output interval are too few for the stiff tendons: CVODE
-    # gives up with "too much work" at the first interval, the run is kept and marked.
+    # Ten internal steps are too few for the stiff tendons: the run (max_steps bounds the
+    # whole run, exit status 3) stops in the first interval, the run is kept and marked.
     scenario = tmp_path / "crawl.yaml"
     scenario.write_text("format: allmin-scenario/1\nduration: 0.1\n"
                         "integrator: {kind: cvode_bdf, max_steps: 10, max_order: 2}\n"
                         "stimulation: {EF_r: 1}\n")
     result = run(cli, "simulate", str(scenario), "-o", str(tmp_path / "out"))
-    assert result.returncode == 2, result.stderr
-    assert "TOO_MUCH_WORK" in result.stderr, result.stderr
+    assert result.returncode == 3, result.stderr
+    assert "integrator.max_steps" in result.stderr, result.stderr
     summary = json.loads((tmp_path / "out" / "summary.json").read_text())
     assert summary["complete"] is False and summary["rows"] >= 1
 

@@ -11,19 +11,22 @@
 //               /dev/full, a pipe) is written in place: renaming over it would replace it. A
 //               symbolic link is followed (the file it names is replaced, not the link).
 //   write_file  a whole text so.
-// Every failure (create, write, close, rename) throws OutputError, "PATH: cannot write: REASON"
-// with the system's reason (e.g. "No space left on device"), PATH the target as given.
+// Every failure (create, write, close, rename) throws OutputError, an InputError read as
+// "PATH: error: cannot write: REASON" with the system's reason (e.g. "No space left on
+// device"), PATH the target as given (file()), "cannot write: REASON" its message().
 #pragma once
 
-#include <stdexcept>
 #include <string>
 #include <string_view>
 
+#include "allmin/io/input_error.hpp"
+
 namespace allmin {
 
-class OutputError : public std::runtime_error {
+class OutputError : public InputError {
  public:
-  using std::runtime_error::runtime_error;
+  OutputError(std::string file, std::string message)
+      : InputError(std::move(file), {}, "", std::move(message)) {}
 };
 
 class OutputFile {
