@@ -3,6 +3,7 @@
 // with operator new counted (this binary replaces the global operator new).
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cstdlib>
 #include <new>
 
@@ -48,6 +49,27 @@ TEST(RunLoopAllocation, NonePerRow) {
   EXPECT_EQ(allocations, 0);
   EXPECT_EQ(table.values.size(), static_cast<size_t>(kRows) * schema.columns.size());
   EXPECT_EQ(accumulator.summary().rows, kRows);
+}
+
+// The run limits (Simulation::set_limits: the step budget set before each advance, the clock
+// read in the right-hand side) add no allocation to the stepping: the same count as without.
+TEST(RunLoopAllocation, RunLimitsAddNone) {
+  const LoadedScenario loaded =
+      load_scenario(std::string(ALLMIN_SCENARIO_DIR) + "/relaxed-sitting.yaml");
+  const Model& model = loaded.model;
+  const Scenario& s = loaded.scenario;
+  const auto count = [&](bool limits) {
+    Simulation sim(model, scenario_environment(model, s));
+    if (limits) sim.set_limits(1000000, Simulation::Clock::now() + std::chrono::hours(1));
+    sim.reset(0, sim.rest_state(s.initial_q, s.initial_gamma));
+    sim.advance_to(0.01);
+    allocations = 0;
+    counting = true;
+    for (int k = 2; k <= 20; ++k) sim.advance_to(0.01 * k);
+    counting = false;
+    return allocations;
+  };
+  EXPECT_EQ(count(true), count(false));
 }
 
 }  // namespace
