@@ -32,6 +32,7 @@ add_library(allmin_engine
   simulation/rest_state.cpp
   simulation/rhs.cpp
   simulation/integrator.cpp
+  simulation/integrator_names.cpp
   simulation/serial_vector_ops.cpp
   simulation/block_schur_solver.cpp
   simulation/jacobian.cpp
@@ -84,6 +85,7 @@ add_library(allmin_io
   scenario/controllers_section.cpp
   scenario/diagnostics.cpp
   io/csv.cpp
+  io/output_file.cpp
   viewer/results_folder.cpp
   viewer/viewer_page.cpp
   export/export_common.cpp

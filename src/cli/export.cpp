@@ -1,12 +1,10 @@
 // `allmin export FORMAT [MODEL] -o FILE`: the model as MuJoCo MJCF or an OpenSim 4 document.
-#include <cerrno>
-#include <cstring>
-#include <fstream>
 #include <iostream>
 #include <stdexcept>
 
 #include "allmin/export/mjcf_export.hpp"
 #include "allmin/export/osim_export.hpp"
+#include "allmin/io/output_file.hpp"
 #include "allmin/model_file/load_model.hpp"
 #include "cli/commands.hpp"
 
@@ -30,12 +28,15 @@ int run_export(const ExportOptions& options) {
     std::cout << text;
     return 0;
   }
-  std::ofstream out(options.out, std::ios::binary);
-  if (out) out << text;
-  out.close();
-  if (!out) {
-    throw std::runtime_error("export: cannot write '" + options.out +
-                             "' (-o): " + std::strerror(errno));
+  try {
+    write_file(options.out, text);  // io/output_file.hpp: all at once, every write checked
+  } catch (const OutputError& e) {
+    // "export: cannot write 'FILE' (-o): REASON", as before the shared writer.
+    const std::string& message = e.message();
+    const std::string prefix = "cannot write";
+    const std::string reason =
+        message.starts_with(prefix) ? message.substr(prefix.size()) : ": " + message;
+    throw std::runtime_error("export: cannot write '" + options.out + "' (-o)" + reason);
   }
   std::cout << "wrote " << options.out << " (" << options.format << ", model " << file << ")\n";
   return 0;

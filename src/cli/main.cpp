@@ -1,5 +1,7 @@
 // allmin command line: one program, one subcommand per job.
 #include <CLI/CLI.hpp>
+#include <cerrno>
+#include <cstring>
 #include <exception>
 #include <functional>
 #include <iostream>
@@ -76,6 +78,11 @@ Command add_simulate(CLI::App& app) {
                     "Treat the run diagnostics' warnings (implausible joint angles, fibre "
                     "lengths, forces) as errors: exit status 2 after writing the results");
   command
+      ->add_option("--max-wall", o.max_wall,
+                   "SECONDS of wall time for the integration; past them the run stops with its "
+                   "results so far, summary.json \"complete\": false, exit status 3")
+      ->check(CLI::PositiveNumber);
+  command
       ->add_option("--set", o.set,
                    "KEY=VALUE: replaces or adds one value of the scenario, KEY a dotted path "
                    "(controllers.0.kp, root.motion.acceleration), VALUE YAML; repeatable")
@@ -135,6 +142,15 @@ Command add_validate(CLI::App& app) {
   return {command, [options] { return run_validate(*options); }};
 }
 
+// The exit status `status`, or 1 when standard output could not be written (a full disk, a
+// closed pipe): std::cout's errors are otherwise silent.
+int checked_stdout(int status) {
+  std::cout.flush();
+  if (std::cout) return status;
+  std::cerr << "allmin: error: cannot write standard output: " << std::strerror(errno) << '\n';
+  return 1;
+}
+
 }  // namespace
 }  // namespace allmin::cli
 
@@ -173,7 +189,7 @@ int main(int argc, char** argv) {
   }
   try {
     for (const Command& command : commands)
-      if (command.app->parsed()) return command.run();
+      if (command.app->parsed()) return checked_stdout(command.run());
   } catch (const allmin::ModelError& e) {
     std::cerr << e.what() << '\n';
     return 1;
