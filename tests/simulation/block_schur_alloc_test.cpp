@@ -1,7 +1,9 @@
 // BlockSchurSolver allocates nothing in factorize and solve (block_schur_solver.hpp): every
 // heap allocation of this executable goes through the malloc family below (operator new and
 // Eigen's aligned allocator call malloc), which counts them while `counting` is set. Its own
-// executable, so that the interposed malloc affects no other test.
+// executable, so that the interposed malloc affects no other test. Under AddressSanitizer,
+// which owns malloc (an interposed one crashes its start-up), the count comes from the
+// sanitizer's own allocation hook instead.
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
@@ -12,14 +14,6 @@
 
 #include "allmin/simulation/block_schur_solver.hpp"
 
-extern "C" {
-void* __libc_malloc(size_t size);
-void* __libc_calloc(size_t count, size_t size);
-void* __libc_realloc(void* pointer, size_t size);
-void* __libc_memalign(size_t alignment, size_t size);
-void __libc_free(void* pointer);
-}
-
 namespace {
 std::atomic<bool> counting{false};
 std::atomic<long> allocations{0};
@@ -27,6 +21,27 @@ void count() {
   if (counting.load(std::memory_order_relaxed)) allocations.fetch_add(1);
 }
 }  // namespace
+
+#if defined(__SANITIZE_ADDRESS__)
+// GCC ships no <sanitizer/allocator_interface.h>; the function is in every sanitizer runtime.
+extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*malloc_hook)(const volatile void*,
+                                                                             size_t),
+                                                         void (*free_hook)(const volatile void*));
+namespace {
+void count_allocation(const volatile void*, size_t) {
+  count();
+}
+[[maybe_unused]] const int hook_installed =
+    __sanitizer_install_malloc_and_free_hooks(count_allocation, nullptr);
+}  // namespace
+#else
+extern "C" {
+void* __libc_malloc(size_t size);
+void* __libc_calloc(size_t count, size_t size);
+void* __libc_realloc(void* pointer, size_t size);
+void* __libc_memalign(size_t alignment, size_t size);
+void __libc_free(void* pointer);
+}
 
 extern "C" {
 void* malloc(size_t size) noexcept {
@@ -58,6 +73,7 @@ void free(void* pointer) noexcept {
   __libc_free(pointer);
 }
 }
+#endif
 
 namespace allmin {
 namespace {
