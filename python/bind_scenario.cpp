@@ -3,6 +3,7 @@
 #include <pybind11/stl.h>
 
 #include <charconv>
+#include <cmath>
 #include <memory>
 #include <optional>
 #include <string>
@@ -93,14 +94,23 @@ namespace {
 // allmin.simulate(scenario, out_dir=None, overrides=None): one scenario run, its output
 // columns as arrays.
 py::dict simulate_scenario(const py::object& scenario, std::optional<std::string> out_dir,
-                           const std::optional<py::dict>& overrides) {
+                           const std::optional<py::dict>& overrides,
+                           std::optional<double> max_wall) {
+  allmin::RunLimits limits;
+  if (max_wall) {
+    // As `allmin simulate --max-wall`: a positive, finite number of seconds.
+    if (!std::isfinite(*max_wall) || *max_wall <= 0)
+      throw py::value_error("max_wall must be a positive number of seconds, got " +
+                            std::string(py::str(py::float_(*max_wall))));
+    limits.max_wall = *max_wall;
+  }
   const allmin::LoadedScenario loaded = allmin::python::scenario_arg(scenario, overrides);
   allmin::RunTable table;
   allmin::RunSummary summary;
   {
     py::gil_scoped_release release;  // the run calls no Python
-    summary =
-        allmin::run_scenario(loaded.model, loaded.scenario, out_dir.value_or(""), nullptr, &table);
+    summary = allmin::run_scenario(loaded.model, loaded.scenario, out_dir.value_or(""), nullptr,
+                                   &table, {}, limits);
   }
   const auto columns = [](const std::vector<std::string>& names,
                           const std::vector<double>& values) {
@@ -153,7 +163,7 @@ void bind_scenario(py::module_& m) {
       "scenario's duration and outputs are not used. overrides as in simulate(); a bad "
       "scenario raises ModelError");
   m.def("simulate", &simulate_scenario, py::arg("scenario"), py::arg("out_dir") = py::none(),
-        py::arg("overrides") = py::none(),
+        py::arg("overrides") = py::none(), py::arg("max_wall") = py::none(),
         "Runs a scenario file (allmin-scenario/1, docs/scenario-format.md) as `allmin simulate` "
         "does (or a dict of the file's structure; relative paths in it resolve against the "
         "current directory). overrides: {dotted key: value}, e.g. {'controllers.0.kp': 4, "
@@ -165,7 +175,10 @@ void bind_scenario(py::module_& m) {
         "columns, when the scenario asks for them) and 'summary' (the dict of summary.json: "
         "complete, error, simulated_time, wall_time, real_time_factor, steps, rhs_evaluations, "
         "friction_switches, rows, peak_muscle_force, peak_contact_force, points). With out_dir it "
-        "also writes the results folder there. A failed integration "
-        "is not raised: summary['complete'] is False and summary['error'] says why; a bad "
+        "also writes the results folder there. max_wall: seconds of wall time for the "
+        "integration, as `allmin simulate --max-wall`. A failed integration, a runaway state "
+        "or a limit (integrator.max_steps, max_wall) "
+        "is not raised: summary['complete'] is False, summary['error'] says why and "
+        "summary['stop'] gives the reason, time, quantity and value; a bad "
         "scenario raises ModelError.");
 }

@@ -5,6 +5,7 @@ import os
 import subprocess
 import sys
 import textwrap
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -204,3 +205,22 @@ def test_missing_results_are_file_not_found_errors(tmp_path):
     with pytest.raises(PlotError) as info:
         Results(str(tmp_path / "file"))  # exists, not a folder
     assert not isinstance(info.value, FileNotFoundError)
+
+
+@pytest.mark.parametrize("bad", [0.0, -1.0, math.nan, math.inf])
+def test_simulate_max_wall_must_be_a_positive_number_of_seconds(bad):
+    scenario = Path(__file__).resolve().parents[2] / "scenarios" / "arm-flexion.yaml"
+    with pytest.raises(ValueError, match="max_wall"):
+        allmin.simulate(str(scenario), max_wall=bad)
+
+
+def test_simulate_max_wall_ends_the_run_cleanly_with_its_reason():
+    # standing simulates 3 s at a few times real time: one millisecond of wall time stops it
+    # long before its end, with the rows so far and the reason in the summary.
+    scenario = Path(__file__).resolve().parents[2] / "scenarios" / "standing.yaml"
+    result = allmin.simulate(str(scenario), max_wall=1e-3)
+    summary = result["summary"]
+    assert summary["complete"] is False
+    assert summary["stop"]["reason"] == "max_wall"
+    assert 1 <= summary["rows"] == len(result["time"])
+    assert result["time"][-1] < 3.0
