@@ -159,14 +159,18 @@ YAML::Node load_file(const std::string& file) {
   if (!in) throw ModelError(file, {}, "", "cannot open file");
   std::stringstream raw;
   raw << in.rdbuf();
-  const std::string text = normalise_line_breaks(raw.str());
-  check_documents(file, text);
+  return load_text(file, raw.str());
+}
+
+YAML::Node load_text(const std::string& source, const std::string& raw_text) {
+  const std::string text = normalise_line_breaks(raw_text);
+  check_documents(source, text);
   try {
     return YAML::Load(text);
   } catch (const YAML::Exception& e) {
     SourceLoc loc;
     if (!e.mark.is_null()) loc = loc_of(e.mark);
-    throw ModelError(file, loc, "", "YAML syntax error: " + e.msg);
+    throw ModelError(source, loc, "", "YAML syntax error: " + e.msg);
   }
 }
 

@@ -1,5 +1,7 @@
 #include "allmin/scenario/overrides.hpp"
 
+#include "allmin/model_file/yaml_reader.hpp"
+
 #include <algorithm>
 #include <stdexcept>
 
@@ -99,13 +101,17 @@ bool at_or_below(const std::string& field, const std::string& prefix) {
 ScenarioOverride parse_override(const std::string& assignment) {
   const size_t equals = assignment.find('=');
   if (equals == std::string::npos || equals == 0) {
-    throw std::invalid_argument("--set '" + assignment + "': expected KEY=VALUE");
+    throw std::invalid_argument("--set " + echo(assignment) + ": expected KEY=VALUE");
   }
   ScenarioOverride o{assignment.substr(0, equals), {}};
+  const std::string value = assignment.substr(equals + 1);
+  // An empty value is YAML's null (the field's reader then says what it expected); any other
+  // goes through the files' own checks: one document, no tags.
+  if (value.find_first_not_of(" \t") == std::string::npos) return o;
   try {
-    o.value = YAML::Load(assignment.substr(equals + 1));
-  } catch (const YAML::Exception& e) {
-    throw std::invalid_argument("--set '" + assignment + "': the value is not YAML: " + e.msg);
+    o.value = yaml::load_text("--set value", value);
+  } catch (const ModelError& e) {
+    throw std::invalid_argument("--set " + echo(assignment) + ": " + e.message());
   }
   return o;
 }

@@ -50,6 +50,25 @@ TEST(Overrides, ParseAssignment) {
   EXPECT_THROW(parse_override("duration"), std::invalid_argument);
   EXPECT_THROW(parse_override("=1"), std::invalid_argument);
   EXPECT_THROW(parse_override("duration=[1"), std::invalid_argument);
+  EXPECT_TRUE(parse_override("duration=").value.IsNull());  // YAML's null: the reader says more
+}
+
+// A --set value is YAML text and gets the files' checks (yaml_reader.hpp): a tag or a second
+// document is refused, not silently dropped or ignored.
+TEST(Overrides, ValueWithATagOrASecondDocumentIsRefused) {
+  const auto message = [](const std::string& assignment) {
+    try {
+      parse_override(assignment);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_NE(message("duration=!foo 3").find("YAML tag '!foo' is not supported"), std::string::npos)
+      << message("duration=!foo 3");
+  EXPECT_NE(message("duration=!!str 3").find("YAML tag '!!str'"), std::string::npos);
+  EXPECT_NE(message("duration=1\n---\n2").find("second YAML document"), std::string::npos)
+      << message("duration=1\n---\n2");
 }
 
 TEST(Overrides, ReplaceValuesListEntriesAndAddMapKeys) {

@@ -20,6 +20,9 @@ SourceLoc loc_of(const YAML::Node& node);
 
 // Reads and parses a YAML file; a missing file or a syntax error becomes a ModelError.
 YAML::Node load_file(const std::string& file);
+// Parses YAML text as load_file does a file's (any line break, one document, no tags, not
+// empty); `source` names it in errors.
+YAML::Node load_text(const std::string& source, const std::string& text);
 
 class Reader {
  public:
