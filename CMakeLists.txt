@@ -15,6 +15,8 @@ option(ALLMIN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitiz
 option(ALLMIN_PYTHON "Build the Python module (for /usr/bin/python3)" ON)
 option(ALLMIN_TESTS "Build the tests" ON)
 option(ALLMIN_BENCH "Build the benchmarks" ON)
+# libFuzzer targets (fuzz/): clang only, in a build of their own (scripts/fuzz, build-fuzz/).
+option(ALLMIN_FUZZ "Build the libFuzzer targets of fuzz/ with ASan and UBSan (clang)" OFF)
 # Compile for x86-64-v3 (AVX2 + FMA, CPUs since 2013) when the building machine has it: about
 # 20 % faster dynamics. The binaries then need such a CPU; packagers for older ones turn this
 # off. -march=native is avoided so that one build runs on any x86-64-v3 machine.
@@ -48,6 +50,12 @@ if(ALLMIN_SANITIZE)
                       -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
+if(ALLMIN_FUZZ)
+  # Every library gets libFuzzer's coverage counters; only fuzz/'s programs link its main().
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
@@ -75,6 +83,10 @@ endif()
 if(ALLMIN_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+# The fuzz targets (ALLMIN_FUZZ), or their replays on the regression files in CTest.
+if(ALLMIN_FUZZ OR ALLMIN_TESTS)
+  add_subdirectory(fuzz)
 endif()
 
 if(ALLMIN_BENCH)
