@@ -232,7 +232,7 @@ void sample_belts(const ResultsTable& table, const std::vector<ViewerBelt>& belt
   const size_t nbelt = belts.size();
   for (long f = 0; f < fr.count; ++f) {
     const long r = rows[f];
-    float* path = &fr.belt_path[f * fr.belt_points * 3];
+    float* path = fr.belt_path.data() + f * fr.belt_points * 3;  // no &v[i]: empty without belts
     for (size_t i = 0; i < nbelt; ++i) {
       fr.belt_force[f * nbelt + i] = static_cast<float>(table.at(r, belts[i].force));
       fr.belt_strain[f * nbelt + i] = static_cast<float>(table.at(r, belts[i].strain));
