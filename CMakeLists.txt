@@ -51,6 +51,9 @@ if(ALLMIN_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(ALLMIN_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "ALLMIN_FUZZ needs clang (libFuzzer): scripts/fuzz configures build-fuzz/ so")
+  endif()
   # Every library gets libFuzzer's coverage counters; only fuzz/'s programs link its main().
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
                       -fno-omit-frame-pointer)
