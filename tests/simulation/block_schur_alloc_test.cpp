@@ -23,17 +23,10 @@ void count() {
 }  // namespace
 
 #if defined(__SANITIZE_ADDRESS__)
-// GCC ships no <sanitizer/allocator_interface.h>; the function is in every sanitizer runtime.
-extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*malloc_hook)(const volatile void*,
-                                                                             size_t),
-                                                         void (*free_hook)(const volatile void*));
-namespace {
-void count_allocation(const volatile void*, size_t) {
+// The sanitizer runtime calls this (weak in the runtime, defined here) on every allocation.
+extern "C" void __sanitizer_malloc_hook(const volatile void*, size_t) {
   count();
 }
-[[maybe_unused]] const int hook_installed =
-    __sanitizer_install_malloc_and_free_hooks(count_allocation, nullptr);
-}  // namespace
 #else
 extern "C" {
 void* __libc_malloc(size_t size);
