@@ -14,3 +14,13 @@ def simulate_bad(cli, scenario, text, out):
     lines = result.stderr.strip().splitlines()
     assert len(lines) == 1, result.stderr
     return lines[0]
+
+
+def expect_located_error(cli, tmp_path, text, line, message):
+    """`allmin simulate` of `text` fails with an error at `line` of the file that says
+    `message`, and writes no results folder."""
+    scenario = tmp_path / "bad.yaml"
+    error = simulate_bad(cli, scenario, text, tmp_path / "out")
+    assert error.startswith(f"{scenario}:{line}:"), error
+    assert message in error, error
+    assert not (tmp_path / "out").exists()

@@ -8,7 +8,7 @@ import pathlib
 
 import pytest
 
-from scenario_helpers import run, simulate_bad
+from scenario_helpers import expect_located_error, run
 
 REPO = pathlib.Path(__file__).parents[2]
 ARM = REPO / "scenarios" / "arm-flexion.yaml"
@@ -52,11 +52,7 @@ BELT = ("root: {mode: prescribed}\n"
      "elbow_r_flex_ext: must be at most 360 deg in size, got 5000"),
 ])
 def test_absurd_values_are_located_errors(cli, tmp_path, text, line, message):
-    scenario = tmp_path / "bad.yaml"
-    error = simulate_bad(cli, scenario, text, tmp_path / "out")
-    assert error.startswith(f"{scenario}:{line}:"), error
-    assert message in error, error
-    assert not (tmp_path / "out").exists()
+    expect_located_error(cli, tmp_path, text, line, message)
 
 
 def test_shipped_scenarios_stay_within_the_ranges_and_bounds(cli, tmp_path):

@@ -8,7 +8,7 @@ import pathlib
 import pytest
 
 import allmin
-from scenario_helpers import run, simulate_bad
+from scenario_helpers import expect_located_error, run
 
 REPO = pathlib.Path(__file__).parents[2]
 ARM = REPO / "scenarios" / "arm-flexion.yaml"
@@ -95,11 +95,7 @@ BASE = ("format: allmin-scenario/1\nduration: 0.1\n")
     ("format: allmin-scenario/2\nduration: 1\n", 1, "allmin-scenario/1"),
 ])
 def test_bad_scenarios(cli, tmp_path, text, line, message):
-    scenario = tmp_path / "bad.yaml"
-    error = simulate_bad(cli, scenario, text, tmp_path / "out")
-    assert error.startswith(f"{scenario}:{line}:"), error
-    assert message in error, error
-    assert not (tmp_path / "out").exists()
+    expect_located_error(cli, tmp_path, text, line, message)
 
 
 def test_missing_scenario_file(cli, tmp_path):
