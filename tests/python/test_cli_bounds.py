@@ -90,22 +90,6 @@ def test_a_diverging_run_stops_with_the_reason_and_no_nan_row(cli, tmp_path):
     assert all(math.isfinite(float(x)) for row in rows[1:] for x in row)
 
 
-def test_a_nan_state_is_never_written_as_a_row(cli, tmp_path):
-    # A fixed step of 10 ms is far beyond the stiff tendons' stability limit.
-    scenario = tmp_path / "blow.yaml"
-    scenario.write_text("format: allmin-scenario/1\nduration: 0.5\n"
-                        "integrator: {kind: fixed_step, step: 0.01}\n"
-                        "stimulation: {default: 0.01, EF_r: 1.0}\n")
-    out = tmp_path / "out"
-    result = run(cli, "simulate", str(scenario), "-o", str(out))
-    assert result.returncode == 2
-    summary = json.loads((out / "summary.json").read_text())
-    assert summary["complete"] is False
-    assert summary["stop"]["reason"] in ("runaway", "non_finite", "integration_failure")
-    rows = read_rows(out)
-    assert all(math.isfinite(float(x)) for row in rows[1:] for x in row)
-
-
 def test_max_steps_bounds_the_whole_run(cli, tmp_path):
     out = tmp_path / "out"
     result = run(cli, "simulate", str(ARM), "-o", str(out), "--set", "integrator.max_steps=100")

@@ -125,6 +125,9 @@ def test_failure_keeps_results_marked_incomplete(cli, tmp_path):
         rows = list(csv.reader(f))
     assert len(rows) - 1 == summary["rows"] >= 1  # the rows before the failure are kept
     assert summary["simulated_time"] < 0.5
+    # The stop comes before its row is written: no NaN or runaway row is kept.
+    assert summary["stop"]["reason"] in ("runaway", "non_finite", "integration_failure")
+    assert all(math.isfinite(float(x)) for row in rows[1:] for x in row)
 
 
 def test_piecewise_linear_stimulation_drives_gamma_as_the_closed_form(cli, tmp_path, model):
