@@ -269,8 +269,10 @@ const Eigen::VectorXd& Simulation::advance_to(double t) {
     if (step_limit_ > 0) {
       // What is left of the run's budget, as this advance's (the integrator counts per call).
       const long left = step_limit_ - integrator_.stats().steps;
-      if (left <= 0) limit_reached_ = Limit::max_steps;
-      if (left <= 0) throw IntegrationError(now, steps_limit_message(step_limit_, now));
+      if (left <= 0) {
+        limit_reached_ = Limit::max_steps;
+        throw IntegrationError(now, steps_limit_message(step_limit_, now));
+      }
       integrator_.set_max_steps(std::min(left, environment_.integrator.max_steps));
     }
     // Throws; the workspace keeps the last good state.
