@@ -98,7 +98,6 @@ void OutputFile::commit() {
   if (::close(fd) != 0) {
     const int error = errno;
     if (!in_place_) ::unlink(temporary_.c_str());
-    fd_ = -1;
     fail("cannot write", error);
   }
   if (!in_place_ && std::rename(temporary_.c_str(), target_.c_str()) != 0) {
